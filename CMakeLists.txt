@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.25)
+project(teletwin VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Digital twin and test bench for robot teleoperation")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(TELETWIN_BUILD_TESTS "build the GoogleTest suite" ON)
+option(TELETWIN_BUILD_BENCH "build the Google Benchmark targets" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# every library comes from Debian 12 packages (deps/debian-packages.txt)
+# Debian's mujoco target names /usr/include/libqhull_r, hence libqhull-dev in the package list
+find_package(mujoco 2.2 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+set(TELETWIN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/teletwin_version.h @ONLY)
+
+include(cmake/TeletwinLayer.cmake)
+add_subdirectory(src)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+add_subdirectory(src/app)
+
+if(TELETWIN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(TELETWIN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# install: libraries, headers, models, config, scenarios, and a CMake package config
+get_property(teletwin_layers GLOBAL PROPERTY TELETWIN_LAYERS)
+install(TARGETS ${teletwin_layers}
+        EXPORT teletwinTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/teletwin)
+install(TARGETS teletwin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/teletwin
+        FILES_MATCHING PATTERN "*.h" PATTERN "app" EXCLUDE)
+install(DIRECTORY render/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/teletwin/render
+        FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/teletwin_version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/teletwin)
+install(DIRECTORY models config scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/teletwin)
+install(EXPORT teletwinTargets NAMESPACE teletwin::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/teletwin)
+configure_package_config_file(cmake/teletwinConfig.cmake.in
+        ${CMAKE_CURRENT_BINARY_DIR}/teletwinConfig.cmake
+        INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/teletwin)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/teletwinConfigVersion.cmake
+        COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/teletwinConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/teletwinConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/teletwin)

@@ -1,0 +1,10 @@
+# Google Benchmark targets: each bench/*.cpp is one executable bench_<name>
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+get_property(teletwin_layers GLOBAL PROPERTY TELETWIN_LAYERS)
+foreach(src ${bench_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(bench_${name} ${src})
+  target_link_libraries(bench_${name} PRIVATE ${teletwin_layers} benchmark::benchmark)
+  target_compile_definitions(bench_${name} PRIVATE TELETWIN_SOURCE_DIR_STR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endforeach()

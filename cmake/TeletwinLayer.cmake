@@ -1,0 +1,19 @@
+# teletwin_layer(NAME DIR DEPS...): a static library from DIR/**/*.cpp (DIR relative to the
+# calling CMakeLists), include root = the calling directory, alias teletwin::NAME, installed and
+# exported. A layer without sources yet is skipped with a status message.
+function(teletwin_layer name dir)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    message(STATUS "teletwin: layer ${name} has no sources yet")
+    return()
+  endif()
+  add_library(teletwin_${name} STATIC ${srcs})
+  add_library(teletwin::${name} ALIAS teletwin_${name})
+  set_target_properties(teletwin_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(teletwin_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/teletwin>)
+  target_link_libraries(teletwin_${name} PUBLIC ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY TELETWIN_LAYERS teletwin_${name})
+endfunction()

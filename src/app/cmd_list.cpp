@@ -1,0 +1,31 @@
+// `teletwin list`: robots, scenes and scenarios found under the data directory.
+
+#include <filesystem>
+#include <iostream>
+
+#include "command.h"
+#include "teletwin_version.h"
+
+namespace teletwin::app {
+namespace {
+
+int RunList(const std::vector<std::string>& args) {
+  namespace fs = std::filesystem;
+  const fs::path root = TELETWIN_SOURCE_DIR;
+  for (const auto& [title, dir] : {std::pair{"robots", "models/robots"}, {"scenes", "models/scenes"},
+                                   {"scenarios", "scenarios"}}) {
+    std::cout << title << ":\n";
+    std::vector<std::string> names;
+    if (fs::is_directory(root / dir))
+      for (const auto& e : fs::directory_iterator(root / dir))
+        if (e.is_regular_file()) names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    for (const auto& n : names) std::cout << "  " << n << "\n";
+  }
+  return 0;
+}
+
+const CommandRegistrar kList({"list", "list robots, scenes and scenarios", "teletwin list", RunList});
+
+}  // namespace
+}  // namespace teletwin::app

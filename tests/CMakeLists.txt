@@ -1,0 +1,23 @@
+# One GoogleTest executable per folder of tests/ (tests mirror src/); files are globbed.
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+get_property(teletwin_layers GLOBAL PROPERTY TELETWIN_LAYERS)
+foreach(dir ${test_dirs})
+  if(NOT IS_DIRECTORY ${dir})
+    continue()
+  endif()
+  get_filename_component(suite ${dir} NAME)
+  file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT srcs)
+    continue()
+  endif()
+  add_executable(tests_${suite} ${srcs})
+  target_link_libraries(tests_${suite} PRIVATE ${teletwin_layers} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_include_directories(tests_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(tests_${suite} PRIVATE
+    TELETWIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TELETWIN_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    TELETWIN_CLI="$<TARGET_FILE:teletwin>")
+  add_dependencies(tests_${suite} teletwin)
+  gtest_discover_tests(tests_${suite} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
