@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "scenario/scenario.h"
 #include "teletwin_version.h"
 
 namespace teletwin::app {
@@ -11,7 +12,7 @@ namespace {
 
 int RunList(const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
-  const fs::path root = TELETWIN_SOURCE_DIR;
+  const fs::path root = DataRoot();
   for (const auto& [title, dir] : {std::pair{"robots", "models/robots"}, {"scenes", "models/scenes"},
                                    {"scenarios", "scenarios"}}) {
     std::cout << title << ":\n";

@@ -1,0 +1,62 @@
+#pragma once
+// The operator seam: everything an operator end produces (poses of tracked points, glove flexion,
+// buttons and triggers) and what it can take back (a force for a haptic device). Scripted
+// operator models, recorded replays and real drivers all implement OperatorDevice.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "core/types.h"
+
+namespace teletwin {
+
+// the tracked points the seeds use
+enum class Tracked : int {
+  kHead = 0,         // head tracker / VR headset (000 eq. 3.2, 003)
+  kLeftHand,         // left hand tracker or left VR controller
+  kRightHand,        // right hand tracker or right VR controller
+  kStylus,           // haptic device stylus (001)
+  kCount
+};
+constexpr int kTrackedCount = static_cast<int>(Tracked::kCount);
+const char* ToString(Tracked t);
+
+// buttons of the operator end, as bits of OperatorFrame::buttons
+enum Button : uint32_t {
+  kButtonLeftMenu = 1u << 0,   // the left controller's clutch (003: start / stop teleoperation)
+  kButtonRightMenu = 1u << 1,
+  kButtonStylus1 = 1u << 2,
+  kButtonStylus2 = 1u << 3,
+};
+
+// one sample of the operator end, in the operator's tracker frame (SI units)
+struct OperatorFrame {
+  double stamp_s = 0;                              // time the sample was taken
+  std::array<Pose, kTrackedCount> X_Tracker_point; // pose of each tracked point
+  std::array<bool, kTrackedCount> valid{};         // whether each point is tracked
+  std::array<double, 5> glove_left{};              // finger flexion, thumb..little, scaled 0 (open) .. 1 (closed)
+  std::array<double, 5> glove_right{};
+  uint32_t buttons = 0;                            // Button bits
+  double trigger_left = 0;                         // analogue triggers, 0..1
+  double trigger_right = 0;
+
+  OperatorFrame() { X_Tracker_point.fill(Pose::Identity()); }
+  const Pose& Point(Tracked t) const { return X_Tracker_point[static_cast<int>(t)]; }
+  bool Valid(Tracked t) const { return valid[static_cast<int>(t)]; }
+};
+
+enum class DeviceStatus { kOk, kNoData, kUnsupported, kFault };
+const char* ToString(DeviceStatus s);
+
+class OperatorDevice {
+ public:
+  virtual ~OperatorDevice() = default;
+  virtual std::string Name() const = 0;
+  // the sample at time now_s (scripted models) or the latest one (real devices)
+  virtual DeviceStatus Read(double now_s, OperatorFrame& out) = 0;
+  // a force (N) to render on a haptic device, in the tracker frame
+  virtual DeviceStatus WriteForce(double now_s, const Vec3& f_Tracker_N) { return DeviceStatus::kUnsupported; }
+};
+
+}  // namespace teletwin

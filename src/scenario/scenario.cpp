@@ -1,0 +1,158 @@
+#include "scenario/scenario.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+
+#include "teletwin_version.h"
+
+namespace teletwin {
+namespace fs = std::filesystem;
+
+std::string DataRoot() {
+  if (const char* env = std::getenv("TELETWIN_DATA_DIR"); env && *env) return env;
+  if (fs::exists(fs::path(TELETWIN_SOURCE_DIR) / "models")) return TELETWIN_SOURCE_DIR;
+  // installed layout: <prefix>/bin/teletwin and <prefix>/share/teletwin
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path share = exe.parent_path().parent_path() / "share" / "teletwin";
+    if (fs::exists(share / "models")) return share.string();
+  }
+  return TELETWIN_SOURCE_DIR;
+}
+
+std::string DataPath(const std::string& relative) {
+  const fs::path p(relative);
+  if (p.is_absolute() || fs::exists(p)) return p.string();
+  return (fs::path(DataRoot()) / p).string();
+}
+
+YamlMap PluginParams(const ScenarioConfig& scenario, const PluginSpec& spec) {
+  return YamlMap(spec.params, &scenario.source, spec.key);
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// reads the keys shared by config/defaults.yaml and scenario files
+void ReadCommon(YamlMap& map, ScenarioConfig& s) {
+  if (auto physics = map.Map("physics")) {
+    physics->Number("timestep_s", s.timestep_s, 1e-6, 0.05);
+    physics->Finish();
+  }
+  map.Number("duration_s", s.duration_s, 1e-3, 86400);
+  map.Number("robot_cycle_s", s.robot_cycle_s, 1e-4, 1.0);
+  if (auto link = map.Map("link")) {
+    link->Number("delay_s", s.link.delay_s, 0, 10);
+    link->Number("jitter_s", s.link.jitter_s, 0, 10);
+    link->Number("loss", s.link.loss, 0, 0.99);
+    link->Number("timeout_s", s.link.timeout_s, 0, 60);
+    link->Finish();
+  }
+  if (auto log = map.Map("log")) {
+    log->Number("trajectory_rate_hz", s.trajectory_rate_hz, 0.1, 100000);
+    log->Finish();
+  }
+}
+
+void ReadDefaults(ScenarioConfig& s, const std::string& robot) {
+  const std::string path = DataPath("config/defaults.yaml");
+  YamlSource src{path, {}};
+  const YAML::Node root = LoadYamlFile(path);
+  YamlMap map(root, &src, "");
+  ReadCommon(map, s);
+  if (auto robots = map.Map("robots")) {
+    // every robot's section is checked, not only the one in use
+    for (const auto& kv : root["robots"]) {
+      const std::string id = kv.first.Scalar();
+      auto section = robots->Map(id);
+      ScenarioConfig scratch;
+      ScenarioConfig& target = id == robot ? s : scratch;
+      ReadCommon(*section, target);
+      section->Finish();
+    }
+    robots->Finish();
+  }
+  map.Finish();
+}
+
+}  // namespace
+
+ScenarioConfig LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  ScenarioConfig s;
+  s.file = path;
+  s.source.file = path;
+  YAML::Node root = LoadYamlFile(path);
+  if (!root.IsMap()) throw ConfigError(path + ": a scenario must be a map of keys, got '" + NodeText(root) + "'");
+  for (const auto& o : overrides) ApplyOverride(root, o, &s.source);
+
+  // the robot decides which per-robot defaults apply, so read it first
+  {
+    YamlMap peek(root, &s.source, "");
+    peek.String("robot", s.robot);
+    if (s.robot.empty()) throw ConfigError(path + ": key 'robot' is required (e.g. robot: rv2a)");
+    if (!fs::exists(DataPath("models/robots/" + s.robot + ".xml")))
+      peek.Fail("robot", "no model models/robots/" + s.robot + ".xml for robot '" + s.robot + "'");
+  }
+  ReadDefaults(s, s.robot);
+
+  YamlMap map(root, &s.source, "");
+  s.name = fs::path(path).stem().string();
+  map.String("robot", s.robot);
+  map.String("name", s.name);
+  map.String("description", s.description);
+  map.Bool("default", s.suite_default);
+  map.Unsigned("seed", s.seed);
+  s.scene = "models/scenes/" + s.robot + "_scene.xml";
+  map.String("scene", s.scene);
+  if (!fs::exists(DataPath(s.scene))) map.Fail("scene", "scene file '" + s.scene + "' does not exist");
+  ReadCommon(map, s);
+  map.Numbers("initial_q_deg", s.initial_q_deg, 0, -3600, 3600);
+  map.Choice("expect_termination", s.expect_termination, {"done", "duration", "any"});
+
+  s.operator_spec = map.Raw("operator");
+  if (s.operator_spec.IsDefined()) {
+    YamlMap op(s.operator_spec, &s.source, "operator");
+    op.String("model", s.operator_model);
+    // the rest of the operator map is read by the operator factory
+  }
+
+  const YAML::Node plugins = map.Raw("plugins");
+  if (plugins.IsDefined()) {
+    if (!plugins.IsSequence())
+      throw ConfigError(NodeWhere(plugins, &s.source, "plugins") + ": key 'plugins' must be a list, got '" + NodeText(plugins) + "'");
+    for (size_t i = 0; i < plugins.size(); ++i) {
+      PluginSpec spec;
+      spec.key = "plugins." + std::to_string(i);
+      spec.params = plugins[i];
+      YamlMap entry(spec.params, &s.source, spec.key);
+      entry.String("type", spec.type);
+      if (spec.type.empty()) throw ConfigError(NodeWhere(plugins[i], &s.source, spec.key) + ": key '" + spec.key + ".type' is required");
+      spec.name = spec.type;
+      entry.String("name", spec.name);
+      for (const auto& other : s.plugins)
+        if (other.name == spec.name) entry.Fail("name", "two plugins named '" + spec.name + "'; give one a `name:`");
+      s.plugins.push_back(std::move(spec));
+    }
+  }
+
+  if (auto checks = map.Map("checks")) {
+    for (const auto& kv : root["checks"]) {
+      const std::string metric = kv.first.Scalar();
+      auto c = checks->Map(metric);
+      MetricCheck check;
+      double v;
+      if (c->Has("min")) { v = 0; c->Number("min", v, -kInf, kInf); check.min = v; }
+      if (c->Has("max")) { v = 0; c->Number("max", v, -kInf, kInf); check.max = v; }
+      c->Finish();
+      s.checks[metric] = check;
+    }
+    checks->Finish();
+  }
+  map.Finish();
+  return s;
+}
+
+}  // namespace teletwin

@@ -1,0 +1,67 @@
+#pragma once
+// A trial described by scenarios/*.yaml: scene, robot, operator model, plugins and their
+// parameters, link settings, duration and termination, metrics checks, seed. Defaults come from
+// config/defaults.yaml (and its per-robot section); then the scenario file; then --set overrides.
+// See docs/SCENARIOS.md for every key.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/link_channel.h"
+#include "scenario/yaml_reader.h"
+
+namespace teletwin {
+
+// a plugin entry of the scenario: its type and its own parameters (read by the plugin's factory)
+struct PluginSpec {
+  std::string type;
+  std::string name;  // defaults to type; unique per trial
+  YAML::Node params; // the whole entry (type/name included), read strictly by the factory
+  std::string key;   // dotted key of the entry, e.g. "plugins.0"
+};
+
+// bounds on a metric: the run fails when the value falls outside
+struct MetricCheck {
+  std::optional<double> min, max;
+};
+
+struct ScenarioConfig {
+  std::string file;          // the scenario file (for messages)
+  std::string name;          // defaults to the file's stem
+  std::string description;
+  bool suite_default = false;  // `default: true`: part of `teletwin suite`
+  uint64_t seed = 1;
+  std::string robot;           // robot id: models/robots/<robot>.xml
+  std::string scene;           // scene file; default models/scenes/<robot>_scene.xml
+  double timestep_s = 0.001;   // physics tick
+  double duration_s = 10;      // simulated time limit (termination "duration")
+  double robot_cycle_s = 0.008;// the robot controller's command cycle
+  std::vector<double> initial_q_deg;  // empty: the model's "home" keyframe
+  LinkConfig link;
+  YAML::Node operator_spec;    // `operator:` map, read by the operator factory
+  std::string operator_model = "none";
+  std::vector<PluginSpec> plugins;
+  std::map<std::string, MetricCheck> checks;
+  std::string expect_termination = "done";  // "done", "duration", or "any" (not failed/unstable)
+  double trajectory_rate_hz = 100;          // trajectory log rate (rounded to whole ticks)
+  YamlSource source;           // for plugin factories' messages
+};
+
+// a scenario's plugin factories read their own parameters with this (source and prefix set)
+YamlMap PluginParams(const ScenarioConfig& scenario, const PluginSpec& spec);
+
+// loads a scenario: defaults, then the file, then overrides ("key=value"); throws ConfigError
+ScenarioConfig LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// the data directory holding models/, config/, scenarios/ (TELETWIN_DATA_DIR, the source tree,
+// or the installed share/teletwin)
+std::string DataRoot();
+// resolves a path relative to the data root (absolute and existing relative paths unchanged)
+std::string DataPath(const std::string& relative);
+
+}  // namespace teletwin

@@ -1,0 +1,75 @@
+#pragma once
+// Strict reading of YAML maps into config structs. Every error names the file, the line, the full
+// key and the bad value; keys a reader did not consume are reported as unknown.
+
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace teletwin {
+
+// a scenario or config error a user can act on
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// where a node came from: its file, and the keys replaced by --set on the command line
+struct YamlSource {
+  std::string file;
+  std::set<std::string> overridden;  // full dotted keys set by --set
+};
+
+// A view of one YAML map at a dotted key prefix. Getters consume keys; Finish() rejects the rest.
+class YamlMap {
+ public:
+  // node must be a map (or null, read as empty); prefix is the dotted path of node ("" at the root)
+  YamlMap(const YAML::Node& node, const YamlSource* source, std::string prefix);
+
+  bool Has(const std::string& key) const;
+  // typed getters: leave `value` as it is when the key is absent
+  void Number(const std::string& key, double& value, double min, double max);
+  void Integer(const std::string& key, long long& value, long long min, long long max);
+  void Unsigned(const std::string& key, uint64_t& value);
+  void Bool(const std::string& key, bool& value);
+  void String(const std::string& key, std::string& value);
+  // one of a fixed set of strings
+  void Choice(const std::string& key, std::string& value, const std::vector<std::string>& choices);
+  // a list of numbers; size_required 0 means any non-empty size
+  void Numbers(const std::string& key, std::vector<double>& value, size_t size_required, double min, double max);
+  // a sub-map (consumed), or nullopt when absent
+  std::optional<YamlMap> Map(const std::string& key);
+  // the raw node of a key (consumed), or an undefined node when absent
+  YAML::Node Raw(const std::string& key);
+  // throws for every key not consumed
+  void Finish() const;
+
+  // "file:line: key" for messages about a key of this map
+  std::string Where(const std::string& key) const;
+  std::string Key(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  const YamlSource* Source() const { return source_; }
+  [[noreturn]] void Fail(const std::string& key, const std::string& problem) const;
+
+ private:
+  YAML::Node Take(const std::string& key);
+  YAML::Node node_;
+  const YamlSource* source_;
+  std::string prefix_;
+  std::set<std::string> consumed_;
+};
+
+// location of a node: "file:line" (1-based), or "--set KEY" when it came from the command line
+std::string NodeWhere(const YAML::Node& node, const YamlSource* source, const std::string& full_key);
+// a scalar's text, or a flow-style rendering of a non-scalar, for messages
+std::string NodeText(const YAML::Node& node);
+
+// loads a YAML file; a syntax error names the file, the line and the column
+YAML::Node LoadYamlFile(const std::string& path);
+
+// applies "a.b.c=value" to root (value parsed as YAML); records the key in source->overridden
+void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource* source);
+
+}  // namespace teletwin

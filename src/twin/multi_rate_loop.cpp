@@ -1,0 +1,123 @@
+#include "twin/multi_rate_loop.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace teletwin {
+namespace {
+
+const char* WarningName(int i) {
+  switch (i) {
+    case mjWARN_INERTIA: return "inertia";
+    case mjWARN_CONTACTFULL: return "contact buffer full";
+    case mjWARN_CNSTRFULL: return "constraint buffer full";
+    case mjWARN_VGEOMFULL: return "visual geom buffer full";
+    case mjWARN_BADQPOS: return "bad qpos (simulation reset)";
+    case mjWARN_BADQVEL: return "bad qvel (simulation reset)";
+    case mjWARN_BADQACC: return "bad qacc (simulation reset)";
+    case mjWARN_BADCTRL: return "bad ctrl";
+    default: return "warning";
+  }
+}
+
+}  // namespace
+
+MultiRateLoop::MultiRateLoop(const mjModel* m, mjData* d, EventLog* events)
+    : m_(m), d_(d), events_(events) {
+  for (int i = 0; i < mjNWARNING; ++i) warning_counts_[i] = d_->warning[i].number;
+}
+
+int64_t MultiRateLoop::TicksPerPeriod(double period_s, double timestep_s, const std::string& who) {
+  if (!(period_s >= 0) || !std::isfinite(period_s)) {
+    std::ostringstream msg;
+    msg << who << ": period " << period_s << " s is not a non-negative number";
+    throw std::invalid_argument(msg.str());
+  }
+  if (period_s == 0) return 1;
+  const double ratio = period_s / timestep_s;
+  const double whole = std::round(ratio);
+  // a relative tolerance far below any meaningful timing difference, far above rounding noise
+  if (whole < 1 || std::abs(ratio - whole) > 1e-6 * std::max(1.0, whole)) {
+    std::ostringstream msg;
+    msg.precision(10);
+    msg << who << ": period " << period_s * 1e3 << " ms is not a whole number of physics ticks ("
+        << timestep_s * 1e3 << " ms tick gives " << ratio
+        << " ticks); choose a period that is a multiple of the tick or a physics.timestep_s that divides it";
+    throw std::invalid_argument(msg.str());
+  }
+  return static_cast<int64_t>(whole);
+}
+
+void MultiRateLoop::Add(Plugin* plugin) {
+  if (started_) throw std::logic_error("MultiRateLoop::Add after the loop started");
+  for (const auto& e : entries_)
+    if (e.plugin->Name() == plugin->Name())
+      throw std::invalid_argument("two plugins named '" + plugin->Name() + "'");
+  entries_.push_back({plugin, TicksPerPeriod(plugin->PeriodS(), m_->opt.timestep, "plugin '" + plugin->Name() + "'")});
+}
+
+bool MultiRateLoop::Finish(PluginStatus status, Plugin* p) {
+  if (status == PluginStatus::kContinue) return false;
+  ended_ = true;
+  const char* kind = status == PluginStatus::kDone ? "done" : status == PluginStatus::kFailed ? "failed" : "safety_stop";
+  outcome_.reason = std::string(kind) + ":" + p->Name();
+  outcome_.detail = p->StatusReason();
+  outcome_.time_s = d_->time;
+  outcome_.ticks = tick_;
+  return true;
+}
+
+bool MultiRateLoop::CheckWarnings() {
+  for (int i = 0; i < mjNWARNING; ++i) {
+    if (d_->warning[i].number == warning_counts_[i]) continue;
+    warning_counts_[i] = d_->warning[i].number;
+    const std::string what = WarningName(i);
+    if (events_) events_->Add(d_->time, "mujoco_warning", "mujoco", what + " (info " + std::to_string(d_->warning[i].lastinfo) + ")");
+    if (i == mjWARN_BADQPOS || i == mjWARN_BADQVEL || i == mjWARN_BADQACC) {
+      ended_ = true;
+      outcome_ = {"unstable", what, d_->time, tick_};
+      return true;
+    }
+  }
+  return false;
+}
+
+bool MultiRateLoop::Step() {
+  if (ended_) return false;
+  if (!started_) {
+    started_ = true;
+    for (auto& e : entries_) {
+      TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
+      e.plugin->Start(ctx);
+    }
+  }
+  mj_step1(m_, d_);
+  for (auto& e : entries_) {
+    if (tick_ % e.every != 0) continue;
+    TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
+    if (Finish(e.plugin->Update(ctx), e.plugin)) return false;
+  }
+  mj_step2(m_, d_);
+  ++tick_;
+  if (CheckWarnings()) return false;
+  for (auto& e : entries_) {
+    if ((tick_ - 1) % e.every != 0) continue;
+    TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
+    if (Finish(e.plugin->AfterStep(ctx), e.plugin)) return false;
+  }
+  return true;
+}
+
+LoopOutcome MultiRateLoop::Run(double duration_s) {
+  // the number of ticks is fixed up front so the end does not depend on rounding of d->time
+  const int64_t end_tick = tick_ + static_cast<int64_t>(std::llround(duration_s / m_->opt.timestep));
+  while (tick_ < end_tick) {
+    if (!Step()) return outcome_;
+  }
+  ended_ = true;
+  outcome_ = {"duration", "", d_->time, tick_};
+  return outcome_;
+}
+
+}  // namespace teletwin
