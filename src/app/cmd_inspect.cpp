@@ -21,7 +21,7 @@ int RunInspect(const std::vector<std::string>& argv) {
   if (a.Positional().size() != 1) throw UsageError("expected one ROBOT id (see `teletwin list`) or model file");
   const std::string robot = a.Positional()[0];
   std::string file = robot;
-  if (file.find(".xml") == std::string::npos) file = DataPath("models/robots/" + robot + ".xml");
+  file = file.find(".xml") == std::string::npos ? DataPath("models/robots/" + robot + ".xml") : UserPath(file);
   ModelPtr m = LoadModel(file);
   DataPtr d = MakeData(m.get());
   RobotView view(m.get());

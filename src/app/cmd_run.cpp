@@ -32,7 +32,7 @@ int RunRun(const std::vector<std::string>& argv) {
   Args a(argv, {"--out", "--seed"}, {}, {"--set"});
   if (a.Positional().size() != 1) throw UsageError("expected one SCENARIO file");
   const std::string file = a.Positional()[0];
-  ScenarioConfig config = LoadScenario(DataPath(file), Overrides(a));
+  ScenarioConfig config = LoadScenario(UserPath(file), Overrides(a));
   const std::string out = a.ValueOr("--out", "results/" + config.name);
   Trial trial(config);
   TrialResult r = trial.Run();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace teletwin {
@@ -27,6 +28,7 @@ JointMotionLimiter::JointMotionLimiter(JointLimits limits) : limits_(std::move(l
   v_ = VecX::Zero(n);
   target_ = VecX::Zero(n);
   speed_cap_ = limits_.max_speed_rad_s;
+  accel_cap_ = limits_.max_accel_rad_s2;
 }
 
 void JointMotionLimiter::Reset(const VecX& q_rad) {
@@ -34,20 +36,27 @@ void JointMotionLimiter::Reset(const VecX& q_rad) {
   v_.setZero();
   target_ = q_rad;
   speed_cap_ = limits_.max_speed_rad_s;
+  accel_cap_ = limits_.max_accel_rad_s2;
   at_target_ = true;
 }
 
 void JointMotionLimiter::SetTarget(const VecX& q_target_rad) {
   target_ = q_target_rad;
-  // synchronise: the slowest joint at its speed limit sets the move's duration, the others are
-  // capped so they arrive at the same time (accelerations are ignored in this estimate)
-  double duration = 0;
-  for (int i = 0; i < q_.size(); ++i)
-    duration = std::max(duration, std::abs(target_[i] - q_[i]) / limits_.max_speed_rad_s[i]);
+  // synchronise: one normalised trapezoid s(t) in [0, 1] with the largest speed and acceleration
+  // every joint allows, q = q0 + s (target - q0); from rest the move is a straight line in joint
+  // space and all joints arrive together. Each joint then tracks its share with capped limits.
+  double s_speed = std::numeric_limits<double>::infinity(), s_accel = s_speed;
   for (int i = 0; i < q_.size(); ++i) {
-    const double cap = duration > 0 ? std::abs(target_[i] - q_[i]) / duration : 0.0;
-    // never below a small floor, so a joint that starts with velocity can still brake and settle
-    speed_cap_[i] = std::clamp(cap, 1e-3 * limits_.max_speed_rad_s[i], limits_.max_speed_rad_s[i]);
+    const double dist = std::abs(target_[i] - q_[i]);
+    if (dist < 1e-12) continue;
+    s_speed = std::min(s_speed, limits_.max_speed_rad_s[i] / dist);
+    s_accel = std::min(s_accel, limits_.max_accel_rad_s2[i] / dist);
+  }
+  for (int i = 0; i < q_.size(); ++i) {
+    const double dist = std::abs(target_[i] - q_[i]);
+    // a floor keeps a joint that starts with velocity able to settle
+    speed_cap_[i] = std::clamp(dist * s_speed, 1e-3 * limits_.max_speed_rad_s[i], limits_.max_speed_rad_s[i]);
+    accel_cap_[i] = std::clamp(dist * s_accel, 1e-3 * limits_.max_accel_rad_s2[i], limits_.max_accel_rad_s2[i]);
   }
   at_target_ = false;
 }
@@ -56,18 +65,22 @@ bool JointMotionLimiter::Step(double dt_s) {
   if (at_target_) return false;
   bool moving = false;
   for (int i = 0; i < q_.size(); ++i) {
-    const double a = limits_.max_accel_rad_s2[i];
+    const double a_max = limits_.max_accel_rad_s2[i];
+    const double a = accel_cap_[i];
     const double e = target_[i] - q_[i];
     // the fastest speed from which braking at a, one tick at a time, still stops at the target
     // (the discrete form of v^2 = 2 a |e|)
     const double v_stop = a * dt_s * (std::sqrt(0.25 + 2.0 * std::abs(e) / (a * dt_s * dt_s)) - 0.5);
     const double v_des = std::copysign(std::min(speed_cap_[i], v_stop), e);
-    const double dv = std::clamp(v_des - v_[i], -a * dt_s, a * dt_s);
-    v_[i] += dv;
+    // speeding up uses the synchronised acceleration; braking may use the joint's full limit
+    const bool braking = std::abs(v_des) < std::abs(v_[i]) || v_des * v_[i] < 0;
+    const double a_step = (braking ? a_max : a) * dt_s;
+    const double v_old = v_[i];
+    v_[i] += std::clamp(v_des - v_[i], -a_step, a_step);
     // the speed limit is a hard bound whatever happened before
     v_[i] = std::clamp(v_[i], -limits_.max_speed_rad_s[i], limits_.max_speed_rad_s[i]);
-    // land on the target when this tick would reach it
-    if (std::abs(e) <= std::abs(v_[i]) * dt_s + 1e-15 && v_[i] * e >= 0) {
+    // land on the target when this tick reaches it and stopping is within the acceleration limit
+    if (std::abs(e) <= std::abs(v_[i]) * dt_s + 1e-15 && v_[i] * e >= 0 && std::abs(v_old) <= a_max * dt_s) {
       q_[i] = target_[i];
       v_[i] = 0.0;
       continue;

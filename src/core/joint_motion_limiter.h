@@ -42,6 +42,7 @@ class JointMotionLimiter {
   JointLimits limits_;
   VecX q_, v_, target_;
   VecX speed_cap_;  // per-joint speed cap for the current move (synchronised), <= max speed
+  VecX accel_cap_;  // per-joint acceleration cap for the current move (synchronised)
   bool at_target_ = true;
 };
 

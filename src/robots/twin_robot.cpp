@@ -113,9 +113,8 @@ PortStatus TwinRobot::Read(double now_s, JointState& out) {
 }
 
 void TwinRobot::Start(TickContext& ctx) {
-  view_.ReadJoints(ctx.d, q_, qd_);
-  limiter_.Reset(q_);
-  view_.WriteServoTargets(ctx.d, q_);
+  // the interpolator was reset to the state at construction; commands may already be queued
+  view_.WriteServoTargets(ctx.d, limiter_.Position());
 }
 
 PluginStatus TwinRobot::Update(TickContext& ctx) {

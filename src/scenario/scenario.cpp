@@ -24,8 +24,13 @@ std::string DataRoot() {
 
 std::string DataPath(const std::string& relative) {
   const fs::path p(relative);
-  if (p.is_absolute() || fs::exists(p)) return p.string();
-  return (fs::path(DataRoot()) / p).string();
+  if (p.is_absolute()) return p.string();
+  const fs::path in_root = fs::path(DataRoot()) / p;
+  return fs::exists(in_root) ? in_root.string() : p.string();
+}
+
+std::string UserPath(const std::string& path) {
+  return fs::exists(path) ? path : DataPath(path);
 }
 
 YamlMap PluginParams(const ScenarioConfig& scenario, const PluginSpec& spec) {

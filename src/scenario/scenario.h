@@ -61,7 +61,10 @@ ScenarioConfig LoadScenario(const std::string& path, const std::vector<std::stri
 // the data directory holding models/, config/, scenarios/ (TELETWIN_DATA_DIR, the source tree,
 // or the installed share/teletwin)
 std::string DataRoot();
-// resolves a path relative to the data root (absolute and existing relative paths unchanged)
+// resolves a path inside the data root (absolute paths unchanged; a path not in the root is
+// returned as given)
 std::string DataPath(const std::string& relative);
+// a path the user typed: relative to the working directory if it exists there, else DataPath
+std::string UserPath(const std::string& path);
 
 }  // namespace teletwin

@@ -25,6 +25,10 @@ void TrajectoryRecorder::Sample(const mjData* d) {
 
 void TrajectoryRecorder::Start(TickContext& ctx) { Sample(ctx.d); }
 
+void TrajectoryRecorder::End(TickContext& ctx) {
+  if (data_.empty() || data_[data_.size() - stride_] != ctx.d->time) Sample(ctx.d);
+}
+
 PluginStatus TrajectoryRecorder::AfterStep(TickContext& ctx) {
   Sample(ctx.d);
   return PluginStatus::kContinue;

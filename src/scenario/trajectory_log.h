@@ -20,6 +20,8 @@ class TrajectoryRecorder : public Plugin {
   PluginStatus Update(TickContext& ctx) override { return PluginStatus::kContinue; }
   PluginStatus AfterStep(TickContext& ctx) override;
   void Start(TickContext& ctx) override;
+  // the final state is always the last row
+  void End(TickContext& ctx) override;
   void ReportMetrics(std::map<std::string, double>& metrics) const override;
 
   // the CSV text, header included; model_file and scenario name go into the header

@@ -57,9 +57,17 @@ void MultiRateLoop::Add(Plugin* plugin) {
   entries_.push_back({plugin, TicksPerPeriod(plugin->PeriodS(), m_->opt.timestep, "plugin '" + plugin->Name() + "'")});
 }
 
+void MultiRateLoop::EndAll() {
+  for (auto& e : entries_) {
+    TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
+    e.plugin->End(ctx);
+  }
+}
+
 bool MultiRateLoop::Finish(PluginStatus status, Plugin* p) {
   if (status == PluginStatus::kContinue) return false;
   ended_ = true;
+  EndAll();
   const char* kind = status == PluginStatus::kDone ? "done" : status == PluginStatus::kFailed ? "failed" : "safety_stop";
   outcome_.reason = std::string(kind) + ":" + p->Name();
   outcome_.detail = p->StatusReason();
@@ -77,6 +85,7 @@ bool MultiRateLoop::CheckWarnings() {
     if (i == mjWARN_BADQPOS || i == mjWARN_BADQVEL || i == mjWARN_BADQACC) {
       ended_ = true;
       outcome_ = {"unstable", what, d_->time, tick_};
+      EndAll();
       return true;
     }
   }
@@ -117,6 +126,7 @@ LoopOutcome MultiRateLoop::Run(double duration_s) {
   }
   ended_ = true;
   outcome_ = {"duration", "", d_->time, tick_};
+  EndAll();
   return outcome_;
 }
 

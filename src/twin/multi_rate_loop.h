@@ -47,6 +47,7 @@ class MultiRateLoop {
   };
   bool Finish(PluginStatus status, Plugin* p);
   bool CheckWarnings();
+  void EndAll();
 
   const mjModel* m_;
   mjData* d_;

@@ -39,6 +39,8 @@ class Plugin {
   virtual PluginStatus Update(TickContext& ctx) = 0;
   // called on the plugin's ticks after mj_step2 (state after the step), for observers
   virtual PluginStatus AfterStep(TickContext& ctx) { return PluginStatus::kContinue; }
+  // called once when the trial ends, whatever ended it, with the final state
+  virtual void End(TickContext& ctx) {}
   // adds the plugin's metrics at the end of a trial (names unique per trial, SI units in the name)
   virtual void ReportMetrics(std::map<std::string, double>& metrics) const {}
   // a short reason when Update or AfterStep returned something other than kContinue

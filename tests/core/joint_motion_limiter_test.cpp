@@ -1,0 +1,98 @@
+#include "core/joint_motion_limiter.h"
+
+#include <gtest/gtest.h>
+
+#include "core/random.h"
+
+namespace teletwin {
+namespace {
+
+// the discrete integration may overshoot a bound by nothing: the limiter clamps exactly
+constexpr double kExact = 1e-12;
+
+JointLimits MakeLimits() {
+  JointLimits l;
+  l.lower_rad = Eigen::Vector3d(-3, -2, -1);
+  l.upper_rad = Eigen::Vector3d(3, 2, 1);
+  l.max_speed_rad_s = Eigen::Vector3d(2.0, 1.0, 3.0);
+  l.max_accel_rad_s2 = Eigen::Vector3d(8.0, 5.0, 20.0);
+  return l;
+}
+
+TEST(JointMotionLimiter, TrapezoidAnalyticDuration) {
+  // one joint, distance D = 2 rad, v = 1, a = 5: t = D/v + v/a = 2.2 s
+  JointLimits l;
+  l.lower_rad = VecX::Constant(1, -10);
+  l.upper_rad = VecX::Constant(1, 10);
+  l.max_speed_rad_s = VecX::Constant(1, 1.0);
+  l.max_accel_rad_s2 = VecX::Constant(1, 5.0);
+  JointMotionLimiter lim(l);
+  lim.Reset(VecX::Zero(1));
+  lim.SetTarget(VecX::Constant(1, 2.0));
+  const double dt = 1e-3;
+  int ticks = 0;
+  while (lim.Step(dt)) ++ticks;
+  EXPECT_NEAR(ticks * dt, 2.2, 0.01);  // within 10 ticks of the continuous-time profile
+  EXPECT_EQ(lim.Position()[0], 2.0);
+  EXPECT_EQ(lim.Velocity()[0], 0.0);
+}
+
+TEST(JointMotionLimiter, SeededRandomTargetsRespectLimits) {
+  const JointLimits l = MakeLimits();
+  Rng rng(42, "limiter");
+  const double dt = 1e-3;
+  for (int trial = 0; trial < 200; ++trial) {
+    JointMotionLimiter lim(l);
+    VecX q0(3), q1(3);
+    for (int i = 0; i < 3; ++i) {
+      q0[i] = rng.Uniform(l.lower_rad[i], l.upper_rad[i]);
+      q1[i] = rng.Uniform(l.lower_rad[i], l.upper_rad[i]);
+    }
+    lim.Reset(q0);
+    lim.SetTarget(q1);
+    VecX v_prev = lim.Velocity();
+    int steps = 0;
+    // retarget mid-move sometimes, as a streaming commander does
+    const int retarget_at = static_cast<int>(rng.Below(2000));
+    while (lim.Step(dt) && steps < 100000) {
+      ++steps;
+      if (steps == retarget_at) {
+        for (int i = 0; i < 3; ++i) q1[i] = rng.Uniform(l.lower_rad[i], l.upper_rad[i]);
+        lim.SetTarget(q1);
+      }
+      for (int i = 0; i < 3; ++i) {
+        ASSERT_LE(std::abs(lim.Velocity()[i]), l.max_speed_rad_s[i] + kExact) << "trial " << trial << " joint " << i;
+        ASSERT_LE(std::abs(lim.Velocity()[i] - v_prev[i]), l.max_accel_rad_s2[i] * dt + kExact)
+            << "trial " << trial << " joint " << i << " step " << steps;
+      }
+      v_prev = lim.Velocity();
+    }
+    ASSERT_LT(steps, 100000) << "trial " << trial << " did not settle";
+    EXPECT_TRUE(lim.Position().isApprox(q1, 1e-12));
+  }
+}
+
+TEST(JointMotionLimiter, JointsArriveTogether) {
+  const JointLimits l = MakeLimits();
+  JointMotionLimiter lim(l);
+  lim.Reset(VecX::Zero(3));
+  lim.SetTarget(Eigen::Vector3d(2.0, -0.2, 0.5));
+  // the path stays on the straight line in joint space while cruising: ratios q_i / q_0 constant
+  const double dt = 1e-3;
+  double worst = 0;
+  for (int k = 0; k < 400; ++k) {
+    lim.Step(dt);
+    if (k > 300) worst = std::max(worst, std::abs(lim.Position()[1] / lim.Position()[0] - (-0.1)));
+  }
+  EXPECT_LT(worst, 0.02);
+}
+
+TEST(JointLimits, FirstOutOfRange) {
+  const JointLimits l = MakeLimits();
+  EXPECT_EQ(l.FirstOutOfRange(Eigen::Vector3d(0, 0, 0)), -1);
+  EXPECT_EQ(l.FirstOutOfRange(Eigen::Vector3d(0, 2.1, 0)), 1);
+  EXPECT_EQ(l.FirstOutOfRange(Eigen::Vector3d(-3.5, 0, 1.5)), 0);
+}
+
+}  // namespace
+}  // namespace teletwin

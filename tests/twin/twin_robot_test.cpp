@@ -1,0 +1,126 @@
+#include "robots/twin_robot.h"
+
+#include <gtest/gtest.h>
+
+#include "core/random.h"
+#include "robots/linked_robot_port.h"
+#include "test_util.h"
+#include "twin/multi_rate_loop.h"
+
+namespace teletwin {
+namespace {
+
+class TwinRobotTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    m_ = LoadModel(test::TestArmScene());
+    d_ = MakeData(m_.get());
+    mj_resetDataKeyframe(m_.get(), d_.get(), mj_name2id(m_.get(), mjOBJ_KEY, "home"));
+    mj_forward(m_.get(), d_.get());
+  }
+  ModelPtr m_;
+  DataPtr d_;
+  EventLog events_;
+};
+
+TEST_F(TwinRobotTest, ReadsMetadata) {
+  RobotView view(m_.get());
+  EXPECT_EQ(view.Info().id, "testarm");
+  ASSERT_EQ(view.Dof(), 2);
+  EXPECT_NEAR(RadToDeg(view.Info().limits.upper_rad[0]), 170, 1e-9);
+  EXPECT_NEAR(RadToDeg(view.Info().limits.max_speed_rad_s[1]), 120, 1e-9);
+}
+
+TEST_F(TwinRobotTest, OutOfRangeCommandRefusedWithEventNeverClipped) {
+  TwinRobot robot(m_.get(), d_.get(), &events_);
+  const VecX before = robot.Interpolator().Target();
+  EXPECT_EQ(robot.SendJoint(0, Eigen::Vector2d(DegToRad(10), DegToRad(130))), PortStatus::kRefusedRange);
+  EXPECT_TRUE(robot.Interpolator().Target().isApprox(before));
+  ASSERT_EQ(events_.Count("command_refused"), 1u);
+  const std::string detail = events_.Events()[0].detail;
+  EXPECT_NE(detail.find("J2"), std::string::npos) << detail;
+  EXPECT_NE(detail.find("130.000"), std::string::npos) << detail;
+  EXPECT_EQ(robot.SendJoint(0, Eigen::Vector2d(std::nan(""), 0)), PortStatus::kRefusedInvalid);
+  EXPECT_EQ(robot.SendJoint(0, VecX::Zero(3)), PortStatus::kRefusedInvalid);
+}
+
+TEST_F(TwinRobotTest, MeasuredSpeedStaysNearLimitOnSeededMoves) {
+  TwinRobot robot(m_.get(), d_.get(), &events_);
+  MultiRateLoop loop(m_.get(), d_.get(), &events_);
+  loop.Add(&robot);
+  Rng rng(11, "moves");
+  const JointLimits& l = robot.Info().limits;
+  for (int k = 0; k < 10; ++k) {
+    VecX q(2);
+    for (int i = 0; i < 2; ++i) q[i] = rng.Uniform(l.lower_rad[i] * 0.9, l.upper_rad[i] * 0.9);
+    ASSERT_EQ(robot.SendJoint(d_->time, q), PortStatus::kOk);
+    for (int t = 0; t < 5000; ++t) loop.Step();
+    JointState s;
+    robot.Read(d_->time, s);
+    EXPECT_LT((s.q_rad - q).cwiseAbs().maxCoeff(), DegToRad(0.5)) << "move " << k;
+  }
+  // setpoints never exceed the limit; the servo's lag may add a few percent on the measured speed
+  EXPECT_LT(robot.MaxSpeedRatio(), 1.05);
+  EXPECT_GT(robot.MaxSpeedRatio(), 0.9);  // and the moves did use the available speed
+}
+
+TEST_F(TwinRobotTest, SilentCommanderStopsRobotWithinTimeout) {
+  TwinRobotConfig c;
+  c.command_timeout_s = 0.05;
+  TwinRobot robot(m_.get(), d_.get(), &events_, c);
+  MultiRateLoop loop(m_.get(), d_.get(), &events_);
+  loop.Add(&robot);
+  // stream commands for 0.2 s, then fall silent
+  for (int t = 0; t < 200; ++t) {
+    if (t % 8 == 0) robot.SendJoint(d_->time, Eigen::Vector2d(DegToRad(90), DegToRad(30)));
+    loop.Step();
+  }
+  const double silent_from = d_->time;
+  while (!robot.Stopped() && d_->time < 1.0) loop.Step();
+  ASSERT_TRUE(robot.Stopped());
+  EXPECT_LE(d_->time - silent_from, 0.05 + 0.008 + 1e-9);  // timeout after the last command
+  ASSERT_EQ(events_.Count("safety_stop"), 1u);
+  for (int t = 0; t < 1000; ++t) loop.Step();
+  JointState s;
+  EXPECT_EQ(robot.Read(d_->time, s), PortStatus::kSafetyStop);
+  EXPECT_LT(s.qd_rad.cwiseAbs().maxCoeff(), DegToRad(0.5));  // at rest
+  EXPECT_LT(s.q_rad[0], DegToRad(80));                       // short of the target: it stopped
+  EXPECT_EQ(robot.SendJoint(d_->time, Eigen::Vector2d(0, 0)), PortStatus::kSafetyStop);
+}
+
+TEST_F(TwinRobotTest, CartesianCommandSolvedByIk) {
+  TwinRobot robot(m_.get(), d_.get(), &events_);
+  // a reachable planar point: FK of a known configuration
+  RobotView view(m_.get());
+  DataPtr s = MakeData(m_.get());
+  const VecX q_goal = Eigen::Vector2d(DegToRad(40), DegToRad(-50));
+  view.WriteJoints(s.get(), q_goal);
+  mj_kinematics(m_.get(), s.get());
+  const Pose X = view.FlangeInBase(s.get());
+  auto q = robot.SolveIk(X, Eigen::Vector2d(DegToRad(30), DegToRad(-30)));
+  ASSERT_TRUE(q.has_value());
+  EXPECT_LT((*q - q_goal).norm(), 1e-3);
+  Pose far = X;
+  far.translation() = Vec3(2, 0, 0.1);
+  EXPECT_EQ(robot.SendCartesian(0, far), PortStatus::kRefusedInvalid);
+}
+
+TEST_F(TwinRobotTest, LinkDelaysCommandsAndState) {
+  TwinRobot robot(m_.get(), d_.get(), &events_);
+  LinkedRobotPort link(&robot, {0.1, 0, 0, 0}, 1, 0.004, &events_);
+  MultiRateLoop loop(m_.get(), d_.get(), &events_);
+  loop.Add(&link);
+  loop.Add(&robot);
+  JointState s;
+  EXPECT_EQ(link.Read(0, s), PortStatus::kNoData);
+  link.SendJoint(0, Eigen::Vector2d(DegToRad(20), DegToRad(30)));
+  while (d_->time < 0.099) loop.Step();
+  EXPECT_NEAR(RadToDeg(robot.Interpolator().Target()[0]), 0, 1e-9);  // not arrived yet
+  while (d_->time < 0.102) loop.Step();
+  EXPECT_NEAR(RadToDeg(robot.Interpolator().Target()[0]), 20, 1e-9);
+  ASSERT_EQ(link.Read(d_->time, s), PortStatus::kOk);
+  EXPECT_LE(s.stamp_s, d_->time - 0.1 + 1e-9);  // the state seen is 100 ms old
+}
+
+}  // namespace
+}  // namespace teletwin
