@@ -21,3 +21,9 @@ foreach(dir ${test_dirs})
   gtest_discover_tests(tests_${suite} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# the installed package works for a user's own CMake project
+add_test(NAME install.find_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+set_tests_properties(install.find_package PROPERTIES TIMEOUT 600)

@@ -2,6 +2,7 @@
 // (unknown keys, wrong types and out-of-range values are errors naming file, line and key) and
 // builds the plugin from a plain config struct.
 
+#include "devices/scripted_operator.h"
 #include "plugins/joint_waypoints.h"
 #include "scenario/trial.h"
 
@@ -53,10 +54,69 @@ std::unique_ptr<Plugin> MakeJointWaypoints(const PluginSpec& spec, TrialContext&
   return std::make_unique<JointWaypoints>(spec.name, std::move(c), &ctx.port);
 }
 
+// operator model `scripted`: keyframes of tracked points, gloves, triggers and buttons
+std::unique_ptr<OperatorDevice> MakeScriptedOperator(const ScenarioConfig& s, const mjModel*) {
+  YamlMap op(s.operator_spec, &s.source, "operator");
+  std::string model;
+  op.String("model", model);
+  const YAML::Node keys = op.Raw("keyframes");
+  if (!keys.IsDefined() || !keys.IsSequence() || keys.size() == 0)
+    op.Fail("keyframes", "expected a non-empty list of keyframes, got '" + NodeText(keys) + "'");
+  op.Finish();
+  std::vector<OperatorKeyframe> frames;
+  const std::pair<const char*, Tracked> points[] = {
+      {"head", Tracked::kHead}, {"left_hand", Tracked::kLeftHand}, {"right_hand", Tracked::kRightHand}, {"stylus", Tracked::kStylus}};
+  for (size_t i = 0; i < keys.size(); ++i) {
+    YamlMap k(keys[i], &s.source, "operator.keyframes." + std::to_string(i));
+    OperatorKeyframe f;
+    if (!k.Has("t")) k.Fail("t", "every keyframe needs a time t (s)");
+    k.Number("t", f.time_s, 0, 86400);
+    for (const auto& [name, which] : points) {
+      std::vector<double> p, rpy;
+      k.Numbers(name, p, 3, -100, 100);
+      k.Numbers(std::string(name) + "_rpy_deg", rpy, 3, -360, 360);
+      Pose& X = f.frame.X_Tracker_point[static_cast<int>(which)];
+      if (!p.empty()) {
+        X.translation() = Vec3(p[0], p[1], p[2]);
+        f.frame.valid[static_cast<int>(which)] = true;
+      }
+      if (!rpy.empty())
+        X.linear() = (Eigen::AngleAxisd(DegToRad(rpy[2]), Vec3::UnitZ()) * Eigen::AngleAxisd(DegToRad(rpy[1]), Vec3::UnitY()) *
+                      Eigen::AngleAxisd(DegToRad(rpy[0]), Vec3::UnitX())).toRotationMatrix();
+    }
+    std::vector<double> g;
+    k.Numbers("glove_left", g, 5, 0, 1);
+    for (size_t j = 0; j < g.size(); ++j) f.frame.glove_left[j] = g[j];
+    g.clear();
+    k.Numbers("glove_right", g, 5, 0, 1);
+    for (size_t j = 0; j < g.size(); ++j) f.frame.glove_right[j] = g[j];
+    k.Number("trigger_left", f.frame.trigger_left, 0, 1);
+    k.Number("trigger_right", f.frame.trigger_right, 0, 1);
+    const YAML::Node buttons = k.Raw("buttons");
+    if (buttons.IsDefined()) {
+      const std::pair<const char*, Button> names[] = {{"left_menu", kButtonLeftMenu}, {"right_menu", kButtonRightMenu},
+                                                     {"stylus1", kButtonStylus1}, {"stylus2", kButtonStylus2}};
+      if (!buttons.IsSequence()) k.Fail("buttons", "expected a list of button names, got '" + NodeText(buttons) + "'");
+      for (const auto& b : buttons) {
+        bool found = false;
+        for (const auto& [bn, bit] : names)
+          if (b.IsScalar() && b.Scalar() == bn) f.frame.buttons |= bit, found = true;
+        if (!found) k.Fail("buttons", "unknown button '" + NodeText(b) + "' (left_menu, right_menu, stylus1, stylus2)");
+      }
+    }
+    k.Finish();
+    if (!frames.empty() && !(f.time_s > frames.back().time_s))
+      k.Fail("t", "keyframe time " + std::to_string(f.time_s) + " s is not after the previous keyframe's");
+    frames.push_back(f);
+  }
+  return std::make_unique<ScriptedOperator>(std::move(frames));
+}
+
 }  // namespace
 
 void RegisterBuiltins(Registry& registry) {
   registry.AddPlugin("joint_waypoints", MakeJointWaypoints);
+  registry.AddOperator("scripted", MakeScriptedOperator);
 }
 
 }  // namespace teletwin

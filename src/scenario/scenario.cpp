@@ -11,14 +11,14 @@ namespace fs = std::filesystem;
 
 std::string DataRoot() {
   if (const char* env = std::getenv("TELETWIN_DATA_DIR"); env && *env) return env;
-  if (fs::exists(fs::path(TELETWIN_SOURCE_DIR) / "models")) return TELETWIN_SOURCE_DIR;
-  // installed layout: <prefix>/bin/teletwin and <prefix>/share/teletwin
+  // an installed binary uses its installed data: <prefix>/bin/teletwin, <prefix>/share/teletwin
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     const fs::path share = exe.parent_path().parent_path() / "share" / "teletwin";
     if (fs::exists(share / "models")) return share.string();
   }
+  // a build tree uses the source tree it was built from
   return TELETWIN_SOURCE_DIR;
 }
 

@@ -1,0 +1,14 @@
+// Loads an installed robot model through the installed library and prints its joint count.
+#include <cstdio>
+
+#include "teletwin_version.h"
+#include "twin/mujoco_model.h"
+#include "twin/robot_view.h"
+
+int main(int argc, char** argv) {
+  if (argc != 2) return 2;
+  teletwin::ModelPtr m = teletwin::LoadModel(argv[1]);
+  teletwin::RobotView view(m.get());
+  std::printf("teletwin %s: %s has %d joints\n", TELETWIN_VERSION, view.Info().id.c_str(), view.Dof());
+  return 0;
+}
