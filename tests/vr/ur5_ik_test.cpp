@@ -182,9 +182,26 @@ TEST(Ur5Ik, NearestRespectsJointRanges) {
   const IkResult r = UrInverseKinematicsNearest(X, seed);
   ASSERT_EQ(r.status, IkStatus::kOk);
   EXPECT_NEAR(r.q_rad[5], q[5] - 2 * kPi, 1e-9);
-  // seed one turn up: q + 2 pi = 6.78 is outside +360 deg, so q itself is the nearest in range
+  // seed one turn up: q + 2 pi = 6.78 is outside +360 deg; the answer must be the brute-force
+  // nearest over all branches and all in-range 2 pi shifts (here a wrist-flipped branch)
   seed[5] = q[5] + 2 * kPi;
-  EXPECT_NEAR(UrInverseKinematicsNearest(X, seed).q_rad[5], q[5], 1e-9);
+  const IkResult up = UrInverseKinematicsNearest(X, seed);
+  ASSERT_EQ(up.status, IkStatus::kOk);
+  const IkSolutions all = UrInverseKinematicsAll(X, seed[5]);
+  double brute = 1e300;
+  for (int k = 0; k < all.count; ++k) {
+    for (int code = 0; code < 729; ++code) {  // 3^6 shifts of -2 pi, 0, +2 pi
+      Joint6 c = all.q_rad[k];
+      bool ok = true;
+      for (int i = 0, m = code; i < 6; ++i, m /= 3) {
+        c[i] += (m % 3 - 1) * 2 * kPi;
+        ok &= std::abs(c[i]) <= 2 * kPi;
+      }
+      if (ok) brute = std::min(brute, (c - seed).squaredNorm());
+    }
+  }
+  EXPECT_NEAR((up.q_rad - seed).squaredNorm(), brute, 1e-12);
+  EXPECT_LT(PosErr(UrForwardKinematics(up.q_rad), X), kPosTol_m);
   // a range that excludes every branch of joint 1
   UrJointRange tight;
   tight.lower_rad[0] = 1.0;

@@ -97,14 +97,18 @@ const MovelSample& Movel::Step() {
   const double s = sample_.s;
   const double remaining = 1.0 - s;
 
-  // trapezoid in s: the fastest speed from which braking at A, one period at a time, still
-  // stops at s = 1 (discrete form of sd^2 = 2 A (1 - s)), capped by sd_max, rate-limited by A
-  const double sd_stop = A * dt * (std::sqrt(0.25 + 2.0 * remaining / (A * dt * dt)) - 0.5);
+  // trapezoid in s: the fastest speed u from which braking by exactly A dt per period lands on
+  // s = 1 with a last step of at most A dt (the discrete form of sd^2 = 2 A (1 - s)): with
+  // T(m) = m (m + 1) / 2 and eps = remaining / (A dt^2) in (T(m), T(m + 1)], the speeds
+  // u, u - A dt, ..., u - m A dt cover the remaining path, u = (remaining / dt + A dt T(m)) / (m + 1)
+  const double eps = remaining / (A * dt * dt);
+  const double m = std::max(0.0, std::ceil(std::sqrt(0.25 + 2.0 * eps) - 0.5) - 1.0);
+  const double sd_stop = (remaining / dt + A * dt * 0.5 * m * (m + 1.0)) / (m + 1.0);
   const double sd_des = std::min(sd_max_, sd_stop);
   double sd_new = std::clamp(sd_des, sd_ - A * dt, sd_ + A * dt);
   sd_new = std::max(sd_new, 0.0);
   double step = sd_new * dt;
-  bool land = remaining <= step + 1e-15;
+  bool land = remaining <= step * (1.0 + 1e-12) + 1e-15;
   if (land) step = remaining;
 
   // solve the sample; shorten the step while a joint would exceed its speed limit
