@@ -1,0 +1,56 @@
+# Seed 003 (VR controller teleoperation of a UR5 by pose deltas): parameter table.
+# Degrees and Hz at this user-facing edge; the code converts once to rad and s.
+# Where the seed gives no number, the value is marked "not in the seed" with its source.
+
+operator:
+  device: htc_vive                 # sec. II.A: HTC Vive headset + two hand controllers
+  tracking_rate_hz: 90             # not in the seed: the Vive's 90 Hz tracking/display rate
+  right_controller: pose_source    # Fig. 1 caption: right controller pose drives the gripper
+  left_controller: start_stop      # Fig. 1 caption: left controller starts/stops teleoperation
+  clutch: toggle_on_press          # sec. II.B "initial teleoperation timestep": start poses re-recorded at every engage
+  gripper_trigger:                 # sec. III: trigger button closes/opens the gripper
+    close_threshold: 0.6           # not in the seed: trigger travel that closes
+    open_threshold: 0.4            # not in the seed: hysteresis, opens below this
+
+mapping:                           # sec. II.B, eq. 7: p_g' = p_g0 + alpha R_hr dp_h
+  alpha_values: [1.0, 0.5, 2.0]    # eq. 7 text: alpha = 1 (1:1), alpha < 1 (reduce), alpha > 1 (amplify); no specific values given, these are the tested ones
+  alpha: 1.0                       # default: "motion distance and rotation angle ... consistent"
+  scale_rotation: true             # eq. 7 text: alpha scales the rotation angle too
+  orientation_mode: compose        # eq. 7 adds Euler differences; compose is the exact form, seed_euler_add the printed one
+  euler_convention: zyx_rpy        # eqs. 4, 9: R = Rz(rz) Ry(ry) Rx(rx)
+  R_hr:                            # sec. II.B Fig. 2: VR frame (y up) into robot base frame (z up); calibrate per room
+    - [0, 0, -1]
+    - [-1, 0, 0]
+    - [0, 1, 0]
+
+filter:                            # sec. III: "Median mean filtering method" against hand shake
+  kind: median_mean                # drop the extremes of the window, average the rest
+  window: 11                       # not in the seed: samples (odd); latency (N-1)/2 = 5 samples = 55.6 ms at 90 Hz
+  trim: 1                          # samples dropped at each end; (window-1)/2 gives the plain median
+
+robot:
+  model: ur5                       # sec. II.A
+  pose_format: rotation_vector     # sec. II.B: p_g = (x, y, z, rcx, rcy, rcz), eqs. 2, 3, 8
+  command: movel                   # sec. II.B: "send the desired position to robot controller with movel command by URScript"
+  control_period_ms: 8             # not in the seed: UR CB3 controller, 125 Hz
+  movel:
+    tool_speed_m_s: 0.25           # not in the seed: URScript movel default v
+    tool_accel_m_s2: 1.2           # not in the seed: URScript movel default a
+    tool_angular_speed_deg_s: 57.3 # not in the seed: 1 rad/s, chosen
+    tool_angular_accel_deg_s2: 229.2  # not in the seed: 4 rad/s^2, chosen
+    blend_radius_m: 0.0            # not in the seed: movel default r
+  joint_speed_limit_deg_s: 180     # not in the seed: UR5 joint speed limit
+  joint_range_deg: [-360, 360]     # not in the seed: UR5 joint ranges (all six joints)
+  dh:                              # not in the seed: Universal Robots' published UR5 DH table (standard DH, flange = frame 6)
+    d_m: [0.089159, 0.0, 0.0, 0.10915, 0.09465, 0.0823]
+    a_m: [0.0, -0.425, -0.39225, 0.0, 0.0, 0.0]
+    alpha_deg: [90, 0, 0, 90, -90, 0]
+
+cameras:                           # sec. II.A: two USB cameras, side and top of the UR5, streamed to the headset
+  count: 2
+
+experiment:                        # sec. III, Fig. 3
+  tasks:
+    - {id: a, name: simple_grasp, description: "grasp a cube, place it into a transparent box"}
+    - {id: b, name: obstacle_grasp, description: "as (a), avoiding obstacles on the path"}
+    - {id: c, name: stacking, description: "grasp a cube with high accuracy, place it onto another cube"}
