@@ -180,7 +180,7 @@ TEST(PoseDeltaMapping, ClutchToggleAndNoJumpOnReengage) {
   EXPECT_LT((c.X_Robot_gripper_target.translation() - gripper.translation() -
              VrToRobot() * Vec3(0, 0.01, 0)).norm(), kExactTol);
   // the UR pose vector is the target as (x, y, z, rx, ry, rz)
-  EXPECT_LT((c.p_gripper_target.head<3>() - c.X_Robot_gripper_target.translation()).norm(), 0.0 + 1e-15);
+  EXPECT_LT((c.p_gripper_target.head<3>() - c.X_Robot_gripper_target.translation()).norm(), 1e-15);
   EXPECT_LT((RotationVectorToMatrix(c.p_gripper_target.tail<3>()) - c.X_Robot_gripper_target.linear()).norm(), 1e-12);
 }
 
