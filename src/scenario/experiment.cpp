@@ -1,0 +1,150 @@
+#include "scenario/experiment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/random.h"
+#include "scenario/atomic_file.h"
+#include "teletwin_version.h"
+
+namespace teletwin {
+
+std::map<std::string, ExperimentInfo>& Experiments() {
+  static std::map<std::string, ExperimentInfo> experiments;
+  return experiments;
+}
+
+void RegisterExperiment(ExperimentInfo info) {
+  std::string name = info.name;
+  Experiments()[name] = std::move(info);
+}
+
+uint64_t TrialSeed(uint64_t seed, const std::string& case_id, int subject, int trial) {
+  return Mix64(Mix64(Mix64(seed ^ HashName(case_id)) + static_cast<uint64_t>(subject)) + static_cast<uint64_t>(trial));
+}
+
+double Mean(const std::vector<double>& v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+namespace {
+
+std::string Csv(double v) {
+  if (std::isnan(v)) return "";
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+std::string Quote(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+nlohmann::json JsonNumber(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+
+}  // namespace
+
+std::string WriteExperimentTables(const std::string& dir, const std::string& experiment,
+                                  const ExperimentOptions& options, const std::vector<TrialRecord>& records) {
+  namespace fs = std::filesystem;
+  std::set<std::string> metric_names;
+  for (const auto& r : records)
+    for (const auto& [k, v] : r.metrics) metric_names.insert(k);
+
+  // trials.csv
+  std::string trials = "case,subject,profile,trial,seed,success,time_s,failure";
+  for (const auto& m : metric_names) trials += "," + m;
+  trials += "\n";
+  for (const auto& r : records) {
+    trials += Quote(r.case_id) + "," + std::to_string(r.subject + 1) + "," + Quote(r.subject_profile) + "," +
+              std::to_string(r.trial + 1) + "," + std::to_string(r.seed) + "," + (r.success ? "1" : "0") + "," +
+              (r.success ? Csv(r.time_s) : "") + "," + Quote(r.failure);
+    for (const auto& m : metric_names) {
+      auto it = r.metrics.find(m);
+      trials += "," + (it == r.metrics.end() ? std::string() : Csv(it->second));
+    }
+    trials += "\n";
+  }
+
+  // group by case, then subject, in first-seen order of cases
+  std::vector<std::string> cases;
+  for (const auto& r : records)
+    if (std::find(cases.begin(), cases.end(), r.case_id) == cases.end()) cases.push_back(r.case_id);
+  nlohmann::json summary;
+  summary["experiment"] = experiment;
+  summary["teletwin_version"] = TELETWIN_VERSION;
+  summary["seed"] = options.seed;
+  summary["subjects"] = options.subjects;
+  summary["trials_per_subject"] = options.trials;
+  summary["rows"] = nlohmann::json::array();
+  std::string csv = "case,subject,profile,trials,successes,failures,time_mean_s,time_median_s";
+  for (const auto& m : metric_names) csv += "," + m + "_mean";
+  csv += "\n";
+  std::string text;
+  char line[256];
+  std::snprintf(line, sizeof(line), "%-8s %-8s %-12s %7s %9s %9s %12s %12s\n", "case", "subject", "profile", "trials",
+                "success", "failures", "mean [s]", "median [s]");
+  text += line;
+  for (const auto& c : cases) {
+    std::set<int> subjects;
+    for (const auto& r : records)
+      if (r.case_id == c) subjects.insert(r.subject);
+    for (int s : subjects) {
+      std::vector<double> times;
+      int n = 0, ok = 0;
+      std::string profile;
+      std::map<std::string, std::vector<double>> values;
+      for (const auto& r : records) {
+        if (r.case_id != c || r.subject != s) continue;
+        ++n;
+        profile = r.subject_profile;
+        if (r.success) {
+          ++ok;
+          times.push_back(r.time_s);
+        }
+        for (const auto& [k, v] : r.metrics) values[k].push_back(v);
+      }
+      const double mean = Mean(times), median = Median(times);
+      csv += Quote(c) + "," + std::to_string(s + 1) + "," + Quote(profile) + "," + std::to_string(n) + "," +
+             std::to_string(ok) + "," + std::to_string(n - ok) + "," + Csv(mean) + "," + Csv(median);
+      nlohmann::json row{{"case", c}, {"subject", s + 1}, {"profile", profile}, {"trials", n},
+                         {"successes", ok}, {"failures", n - ok}, {"time_mean_s", JsonNumber(mean)},
+                         {"time_median_s", JsonNumber(median)}};
+      for (const auto& m : metric_names) {
+        const double mm = values.count(m) ? Mean(values[m]) : std::numeric_limits<double>::quiet_NaN();
+        csv += "," + Csv(mm);
+        row["metrics_mean"][m] = JsonNumber(mm);
+      }
+      csv += "\n";
+      summary["rows"].push_back(row);
+      std::snprintf(line, sizeof(line), "%-8s %-8d %-12s %7d %9d %9d %12.2f %12.2f\n", c.c_str(), s + 1, profile.c_str(), n,
+                    ok, n - ok, mean, median);
+      text += line;
+    }
+  }
+  fs::create_directories(dir);
+  WriteFileAtomically((fs::path(dir) / "trials.csv").string(), trials);
+  WriteFileAtomically((fs::path(dir) / "summary.csv").string(), csv);
+  WriteFileAtomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+  return text;
+}
+
+}  // namespace teletwin

@@ -1,0 +1,64 @@
+#pragma once
+// Experiments: many trials of scenario cases across simulated subjects, aggregated into the
+// seeds' tables. `teletwin experiment NAME --subjects N --trials M [--seed S] [--out DIR]`.
+// Each experiment registers a function that runs its trials and returns TrialRecords; the
+// tables (trials.csv, summary.csv, summary.json) are written here, atomically, deterministic for
+// a seed (subject s, trial t of a case get seed Mix(seed, case, s, t)).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace teletwin {
+
+struct ExperimentOptions {
+  int subjects = 3;
+  int trials = 3;
+  uint64_t seed = 1;
+  std::string out_dir = "results/experiment";
+  std::vector<std::string> overrides;  // --set key=value, applied to every trial's scenario
+  bool quiet = false;
+};
+
+// one trial's outcome
+struct TrialRecord {
+  std::string case_id;  // e.g. "1-1", "a"
+  int subject = 0;      // 0-based subject index
+  std::string subject_profile;  // e.g. "novice"
+  int trial = 0;        // 0-based
+  uint64_t seed = 0;
+  bool success = false;
+  std::string failure;  // why not
+  double time_s = 0;    // task time
+  std::map<std::string, double> metrics;
+};
+
+using ExperimentFn = std::function<std::vector<TrialRecord>(const ExperimentOptions&)>;
+
+struct ExperimentInfo {
+  std::string name, summary;
+  ExperimentFn run;
+};
+
+// the experiments `teletwin experiment` knows
+std::map<std::string, ExperimentInfo>& Experiments();
+void RegisterExperiment(ExperimentInfo info);
+// registers teletwin's own experiments (called once by the command)
+void RegisterBuiltinExperiments();
+
+// the seed of one trial, from the experiment seed and its coordinates
+uint64_t TrialSeed(uint64_t seed, const std::string& case_id, int subject, int trial);
+
+// writes DIR/trials.csv (one row per trial), DIR/summary.csv and DIR/summary.json (per case and
+// subject: trials, successes, failures, mean and median time over successful trials, and the mean
+// of every metric); returns the summary as text for printing
+std::string WriteExperimentTables(const std::string& dir, const std::string& experiment,
+                                  const ExperimentOptions& options, const std::vector<TrialRecord>& records);
+
+// mean and median of values (NaN for an empty list)
+double Mean(const std::vector<double>& v);
+double Median(std::vector<double> v);
+
+}  // namespace teletwin
