@@ -54,6 +54,12 @@ void JointMotionLimiter::SetTarget(const VecX& q_target_rad) {
   }
   for (int i = 0; i < q_.size(); ++i) {
     const double dist = std::abs(target_[i] - q_[i]);
+    if (!std::isfinite(s_speed)) {
+      // no joint has to move: keep the full limits so a moving joint brakes as hard as it may
+      speed_cap_[i] = limits_.max_speed_rad_s[i];
+      accel_cap_[i] = limits_.max_accel_rad_s2[i];
+      continue;
+    }
     // a floor keeps a joint that starts with velocity able to settle
     speed_cap_[i] = std::clamp(dist * s_speed, 1e-3 * limits_.max_speed_rad_s[i], limits_.max_speed_rad_s[i]);
     accel_cap_[i] = std::clamp(dist * s_accel, 1e-3 * limits_.max_accel_rad_s2[i], limits_.max_accel_rad_s2[i]);

@@ -2,6 +2,7 @@
 // (unknown keys, wrong types and out-of-range values are errors naming file, line and key) and
 // builds the plugin from a plain config struct.
 
+#include "devices/operator_recording.h"
 #include "devices/scripted_operator.h"
 #include "plugins/joint_waypoints.h"
 #include "scenario/trial.h"
@@ -112,11 +113,27 @@ std::unique_ptr<OperatorDevice> MakeScriptedOperator(const ScenarioConfig& s, co
   return std::make_unique<ScriptedOperator>(std::move(frames));
 }
 
+// operator model `replay`: an operator.csv recorded by an earlier trial (or a real session)
+std::unique_ptr<OperatorDevice> MakeReplayOperator(const ScenarioConfig& s, const mjModel*) {
+  YamlMap op(s.operator_spec, &s.source, "operator");
+  std::string model, file;
+  op.String("model", model);
+  op.String("file", file);
+  if (file.empty()) op.Fail("file", "the replay operator needs `file:` (an operator.csv)");
+  op.Finish();
+  try {
+    return std::make_unique<ReplayOperator>(ReadOperatorCsv(UserPath(file)));
+  } catch (const std::runtime_error& e) {
+    op.Fail("file", e.what());
+  }
+}
+
 }  // namespace
 
 void RegisterBuiltins(Registry& registry) {
   registry.AddPlugin("joint_waypoints", MakeJointWaypoints);
   registry.AddOperator("scripted", MakeScriptedOperator);
+  registry.AddOperator("replay", MakeReplayOperator);
 }
 
 }  // namespace teletwin

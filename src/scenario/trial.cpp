@@ -91,7 +91,7 @@ Trial::Trial(ScenarioConfig config) : config_(std::move(config)) {
     if (!f)
       throw ConfigError(NodeWhere(c.operator_spec["model"], &c.source, "operator.model") + ": key 'operator.model': '" +
                         c.operator_model + "' is not one of: " + Join(reg.OperatorModels()));
-    operator_ = (*f)(c, m);
+    operator_ = std::make_unique<RecordingOperator>((*f)(c, m));
   }
 
   TrialContext ctx{c, m, d, events_, *twin_, *link_, operator_.get()};
@@ -200,6 +200,8 @@ std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::st
   // the trajectory first: a result.json always points at a complete log
   WriteFileAtomically((fs::path(dir) / "trajectory.csv").string(),
                       trial.Recorder().ToCsv(trial.Config().scene, trial.Config().name));
+  if (trial.Operator() && !trial.Operator()->Frames().empty())
+    WriteFileAtomically((fs::path(dir) / "operator.csv").string(), OperatorFramesToCsv(trial.Operator()->Frames()));
   const std::string path = (fs::path(dir) / "result.json").string();
   WriteFileAtomically(path, ResultJson(r));
   return path;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "devices/operator_device.h"
+#include "devices/operator_recording.h"
 #include "robots/linked_robot_port.h"
 #include "robots/twin_robot.h"
 #include "scenario/scenario.h"
@@ -87,6 +88,8 @@ class Trial {
   const ScenarioConfig& Config() const { return config_; }
   const TrajectoryRecorder& Recorder() const { return *recorder_; }
   EventLog& Events() { return events_; }
+  // the operator input the plugins saw (empty without an operator)
+  const RecordingOperator* Operator() const { return operator_.get(); }
   // adds an observer plugin (e.g. a video recorder) before Run()
   void AddObserver(Plugin* p) { loop_->Add(p); }
 
@@ -98,7 +101,7 @@ class Trial {
   EventLog events_;
   std::unique_ptr<TwinRobot> twin_;
   std::unique_ptr<LinkedRobotPort> link_;
-  std::unique_ptr<OperatorDevice> operator_;
+  std::unique_ptr<RecordingOperator> operator_;
   std::vector<std::unique_ptr<teletwin::Plugin>> plugins_;
   std::unique_ptr<TrajectoryRecorder> recorder_;
   std::unique_ptr<MultiRateLoop> loop_;
@@ -106,7 +109,8 @@ class Trial {
 
 // result.json text (keys sorted, numbers round-trip exact, no wall-clock time)
 std::string ResultJson(const TrialResult& r);
-// writes DIR/result.json and DIR/trajectory.csv atomically; returns the result path
+// writes DIR/result.json, DIR/trajectory.csv and (with an operator) DIR/operator.csv atomically;
+// returns the result path
 std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::string& dir);
 
 }  // namespace teletwin

@@ -82,7 +82,7 @@ bool MultiRateLoop::CheckWarnings() {
     warning_counts_[i] = d_->warning[i].number;
     const std::string what = WarningName(i);
     if (events_) events_->Add(d_->time, "mujoco_warning", "mujoco", what + " (info " + std::to_string(d_->warning[i].lastinfo) + ")");
-    if (i == mjWARN_BADQPOS || i == mjWARN_BADQVEL || i == mjWARN_BADQACC) {
+    if (i == mjWARN_BADQPOS || i == mjWARN_BADQVEL || i == mjWARN_BADQACC || i == mjWARN_BADCTRL) {
       ended_ = true;
       outcome_ = {"unstable", what, d_->time, tick_};
       EndAll();

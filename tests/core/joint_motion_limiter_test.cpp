@@ -87,6 +87,22 @@ TEST(JointMotionLimiter, JointsArriveTogether) {
   EXPECT_LT(worst, 0.02);
 }
 
+TEST(JointMotionLimiter, RetargetToCurrentPositionStaysFinite) {
+  // a streaming commander repeats the target the setpoint already sits on (found by the operator
+  // replay test: 0 * inf in the synchronisation gave NaN)
+  JointMotionLimiter lim(MakeLimits());
+  lim.Reset(Eigen::Vector3d(0.1, 0.2, 0.3));
+  for (int k = 0; k < 10; ++k) {
+    lim.SetTarget(Eigen::Vector3d(0.1, 0.2, 0.3));
+    lim.Step(1e-3);
+  }
+  EXPECT_TRUE(lim.Position().allFinite());
+  EXPECT_TRUE(lim.Position().isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+  lim.SetTarget(Eigen::Vector3d(0.5, 0.2, 0.3));
+  for (int k = 0; k < 2000; ++k) lim.Step(1e-3);
+  EXPECT_DOUBLE_EQ(lim.Position()[0], 0.5);
+}
+
 TEST(JointLimits, FirstOutOfRange) {
   const JointLimits l = MakeLimits();
   EXPECT_EQ(l.FirstOutOfRange(Eigen::Vector3d(0, 0, 0)), -1);

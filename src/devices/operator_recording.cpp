@@ -1,0 +1,114 @@
+#include "devices/operator_recording.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace teletwin {
+namespace {
+
+// columns per tracked point: valid, x, y, z, qw, qx, qy, qz
+constexpr int kPointColumns = 8;
+constexpr int kColumns = 1 + kTrackedCount * kPointColumns + 10 + 1 + 2;
+
+}  // namespace
+
+std::string OperatorFramesToCsv(const std::vector<OperatorFrame>& frames) {
+  std::string out = "# teletwin operator v1\nstamp_s";
+  for (int i = 0; i < kTrackedCount; ++i) {
+    const std::string p = ToString(static_cast<Tracked>(i));
+    for (const char* c : {".valid", ".x", ".y", ".z", ".qw", ".qx", ".qy", ".qz"}) out += "," + p + c;
+  }
+  for (int f = 0; f < 5; ++f) out += ",glove_left." + std::to_string(f);
+  for (int f = 0; f < 5; ++f) out += ",glove_right." + std::to_string(f);
+  out += ",buttons,trigger_left,trigger_right\n";
+  char buf[48];
+  for (const auto& fr : frames) {
+    std::snprintf(buf, sizeof(buf), "%.17g", fr.stamp_s);
+    out += buf;
+    for (int i = 0; i < kTrackedCount; ++i) {
+      const Pose& X = fr.X_Tracker_point[i];
+      const Quat q(X.linear());
+      const double v[] = {fr.valid[i] ? 1.0 : 0.0, X.translation().x(), X.translation().y(), X.translation().z(),
+                          q.w(), q.x(), q.y(), q.z()};
+      for (double x : v) {
+        std::snprintf(buf, sizeof(buf), ",%.17g", x);
+        out += buf;
+      }
+    }
+    for (double g : fr.glove_left) std::snprintf(buf, sizeof(buf), ",%.17g", g), out += buf;
+    for (double g : fr.glove_right) std::snprintf(buf, sizeof(buf), ",%.17g", g), out += buf;
+    std::snprintf(buf, sizeof(buf), ",%u", fr.buttons);
+    out += buf;
+    std::snprintf(buf, sizeof(buf), ",%.17g,%.17g\n", fr.trigger_left, fr.trigger_right);
+    out += buf;
+  }
+  return out;
+}
+
+std::vector<OperatorFrame> ReadOperatorCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open operator recording '" + path + "'");
+  std::vector<OperatorFrame> frames;
+  std::string line;
+  int lineno = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      if (line.rfind("stamp_s,", 0) != 0) throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected the stamp_s header");
+      header = true;
+      continue;
+    }
+    std::vector<double> v;
+    const char* p = line.c_str();
+    while (*p) {
+      char* end = nullptr;
+      const double x = std::strtod(p, &end);
+      if (end == p)
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": column " + std::to_string(v.size() + 1) + " is not a number");
+      v.push_back(x);
+      p = *end == ',' ? end + 1 : end;
+    }
+    if (static_cast<int>(v.size()) != kColumns)
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + std::to_string(v.size()) + " columns, expected " +
+                               std::to_string(kColumns));
+    OperatorFrame f;
+    int k = 0;
+    f.stamp_s = v[k++];
+    if (!frames.empty() && f.stamp_s < frames.back().stamp_s)
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": stamp goes backwards");
+    for (int i = 0; i < kTrackedCount; ++i) {
+      f.valid[i] = v[k++] != 0;
+      const Vec3 t(v[k], v[k + 1], v[k + 2]);
+      k += 3;
+      const Quat q(v[k], v[k + 1], v[k + 2], v[k + 3]);
+      k += 4;
+      f.X_Tracker_point[i] = Pose::Identity();
+      f.X_Tracker_point[i].translation() = t;
+      f.X_Tracker_point[i].linear() = q.normalized().toRotationMatrix();
+    }
+    for (auto& g : f.glove_left) g = v[k++];
+    for (auto& g : f.glove_right) g = v[k++];
+    f.buttons = static_cast<uint32_t>(v[k++]);
+    f.trigger_left = v[k++];
+    f.trigger_right = v[k++];
+    frames.push_back(f);
+  }
+  if (frames.empty()) throw std::runtime_error(path + ": no operator frames");
+  return frames;
+}
+
+ReplayOperator::ReplayOperator(std::vector<OperatorFrame> frames, std::string name)
+    : frames_(std::move(frames)), name_(std::move(name)) {}
+
+DeviceStatus ReplayOperator::Read(double now_s, OperatorFrame& out) {
+  if (frames_.empty() || now_s < frames_.front().stamp_s) return DeviceStatus::kNoData;
+  if (cursor_ >= frames_.size() || frames_[cursor_].stamp_s > now_s) cursor_ = 0;  // time went back
+  while (cursor_ + 1 < frames_.size() && frames_[cursor_ + 1].stamp_s <= now_s) ++cursor_;
+  out = frames_[cursor_];
+  return DeviceStatus::kOk;
+}
+
+}  // namespace teletwin
