@@ -1,0 +1,663 @@
+#include "importer/urdf_importer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "core/types.h"
+#include "importer/mesh_io.h"
+#include "importer/urdf_check.h"
+#include "twin/mujoco_model.h"
+
+namespace teletwin::importer {
+namespace {
+
+namespace fs = std::filesystem;
+
+// a moving body needs positive mass and inertia in MuJoCo; links without <inertial> get these
+constexpr double kMinMass_kg = 1e-3;
+constexpr double kMinInertia_kgm2 = 1e-6;
+// speed written for a joint whose URDF gives no velocity limit
+constexpr double kDefaultSpeed_deg_s = 90.0;
+// relative margin by which a repaired principal moment stays below the sum of the other two, so
+// that the printed values still pass MuJoCo's strict triangle test
+constexpr double kTriangleMargin = 1e-6;
+
+// the tool frame, in order of preference
+const std::vector<std::string> kToolLinkNames = {"tool0", "flange", "ee_link", "tcp"};
+
+// collects urdfdom's console_bridge output instead of printing it
+class ConsoleCapture : public console_bridge::OutputHandler {
+ public:
+  ConsoleCapture() { console_bridge::useOutputHandler(this); }
+  ~ConsoleCapture() override { console_bridge::restorePreviousOutputHandler(); }
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
+  }
+  std::vector<std::string> messages;
+};
+
+std::string Num(double v) {
+  if (std::abs(v) < 1e-15) v = 0.0;  // no "-0" or 1e-17 noise in the output
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return buf;
+}
+std::string Vec(const Vec3& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
+std::string QuatText(const Mat3& R) {
+  Quat q(R);
+  q.normalize();
+  if (q.w() < 0) q.coeffs() *= -1.0;
+  return Num(q.w()) + " " + Num(q.x()) + " " + Num(q.y()) + " " + Num(q.z());
+}
+// pos and quat attributes of a pose (quat omitted when it is the identity)
+std::string PoseAttrs(const Pose& X) {
+  std::string s = "pos=\"" + Vec(X.translation()) + "\"";
+  if (!X.linear().isIdentity(1e-12)) s += " quat=\"" + QuatText(X.linear()) + "\"";
+  return s;
+}
+std::string Esc(const std::string& in) {
+  std::string out;
+  for (char c : in) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+Pose ToPose(const urdf::Pose& p) {
+  Pose X = Pose::Identity();
+  X.translation() = Vec3(p.position.x, p.position.y, p.position.z);
+  X.linear() = Quat(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  return X;
+}
+
+void AtomicWriteText(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path().empty() ? fs::path(".") : path.parent_path());
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) throw ImportError("cannot write '" + tmp.string() + "'");
+  }
+  fs::rename(tmp, path);
+}
+
+// one URDF link merged into a MuJoCo body (itself or through fixed joints)
+struct MergedLink {
+  urdf::LinkConstSharedPtr link;
+  Pose X_BodyLink;
+};
+
+// one MuJoCo body: a link with a moving joint (or the root) and its fixed descendants
+struct BodyNode {
+  std::string name;
+  Pose X_ParentBody = Pose::Identity();
+  urdf::JointConstSharedPtr joint;  // null for the root
+  std::vector<MergedLink> links;
+  std::vector<BodyNode> children;
+};
+
+class Importer {
+ public:
+  explicit Importer(const ImportOptions& options) : opt_(options) {}
+
+  ImportResult Run() {
+    const UrdfCheckReport check = CheckUrdfFile(opt_.urdf_path);
+    joint_order_ = check.joint_order;
+    urdf_dir_ = fs::absolute(opt_.urdf_path).parent_path();
+    urdf_name_ = fs::path(opt_.urdf_path).filename().string();
+
+    // urdfdom, with its console output captured for the error message
+    {
+      std::ifstream in(opt_.urdf_path, std::ios::binary);
+      std::stringstream text;
+      text << in.rdbuf();
+      ConsoleCapture capture;
+      model_ = urdf::parseURDF(text.str());
+      if (!model_) {
+        std::string why;
+        for (const auto& m : capture.messages) why += (why.empty() ? "" : "; ") + m;
+        throw ImportError(opt_.urdf_path + ": urdfdom cannot parse the file: " +
+                          (why.empty() ? "no reason given" : why));
+      }
+      for (const auto& m : capture.messages) result_.warnings.push_back("urdfdom: " + m);
+    }
+
+    // output layout
+    const fs::path out = fs::absolute(opt_.out_path);
+    if (out.extension() != ".xml") throw ImportError("--out '" + opt_.out_path + "' must end in .xml");
+    result_.robot_name = out.stem().string();
+    result_.model_path = out.string();
+    out_dir_ = out.parent_path();
+    mesh_rel_dir_ = fs::path("meshes") / result_.robot_name;
+    fs::path scene = opt_.scene_path.empty()
+                         ? (out_dir_.filename() == "robots"
+                                ? out_dir_.parent_path() / "scenes" / (result_.robot_name + "_scene.xml")
+                                : out_dir_ / (result_.robot_name + "_scene.xml"))
+                         : fs::absolute(opt_.scene_path);
+    result_.scene_path = scene.string();
+
+    // body tree
+    BodyNode root;
+    root.name = "base";
+    BuildBody(model_->getRoot(), root, Pose::Identity());
+    FindToolLink();
+
+    // unsupported content in one warning
+    std::vector<std::string> lost = check.unsupported;
+    for (const auto& [name, material] : model_->materials_)
+      if (material && !material->texture_filename.empty())
+        lost.push_back("texture '" + material->texture_filename + "' of material '" + name + "'");
+    if (!lost.empty()) {
+      std::string w = "not carried over from " + urdf_name_ + ": ";
+      for (size_t i = 0; i < lost.size(); ++i) w += (i ? "; " : "") + lost[i];
+      result_.warnings.push_back(w);
+    }
+
+    // materials first (visual geoms refer to them)
+    for (const auto& [name, material] : model_->materials_) MaterialName(material);
+
+    std::ostringstream bodies;
+    EmitBody(root, bodies, 2);
+
+    const std::string xml = Compose(bodies.str());
+    AtomicWriteText(out, xml);
+    AtomicWriteText(scene, SceneXml(out, scene));
+
+    // verify with MuJoCo itself
+    for (const fs::path& file : {out, scene}) {
+      try {
+        ModelPtr m = LoadModel(file.string());
+        if (m->nu != static_cast<int>(result_.arm_joints.size()))
+          throw ImportError("MuJoCo loaded " + file.string() + " with " + std::to_string(m->nu) +
+                            " actuators, expected " + std::to_string(result_.arm_joints.size()));
+      } catch (const MujocoError& e) {
+        throw ImportError(std::string("the written model does not load in MuJoCo ") + MujocoVersion() +
+                          ": " + e.what());
+      }
+    }
+    return result_;
+  }
+
+ private:
+  // ---- tree -----------------------------------------------------------------------------------
+
+  std::vector<urdf::JointSharedPtr> ChildJoints(const urdf::LinkConstSharedPtr& link) const {
+    std::vector<urdf::JointSharedPtr> joints = link->child_joints;
+    std::sort(joints.begin(), joints.end(), [&](const auto& a, const auto& b) {
+      return joint_order_.at(a->name) < joint_order_.at(b->name);
+    });
+    return joints;
+  }
+
+  void BuildBody(const urdf::LinkConstSharedPtr& link, BodyNode& body, const Pose& X_BodyLink) {
+    body.links.push_back({link, X_BodyLink});
+    for (const auto& joint : ChildJoints(link)) {
+      const urdf::LinkConstSharedPtr child = model_->getLink(joint->child_link_name);
+      const Pose X_LinkChild = ToPose(joint->parent_to_joint_origin_transform);
+      switch (joint->type) {
+        case urdf::Joint::FIXED:
+          BuildBody(child, body, X_BodyLink * X_LinkChild);
+          break;
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS:
+        case urdf::Joint::PRISMATIC: {
+          BodyNode node;
+          node.name = child->name == "base" ? "base_link_" : child->name;
+          if (node.name != child->name)
+            result_.warnings.push_back("link 'base' is a moving link; its body is named 'base_link_' "
+                                       "because 'base' is the root body");
+          node.X_ParentBody = X_BodyLink * X_LinkChild;
+          node.joint = joint;
+          BuildBody(child, node, Pose::Identity());
+          body.children.push_back(std::move(node));
+          break;
+        }
+        default:
+          throw ImportError(opt_.urdf_path + ": joint '" + joint->name + "' is of type " +
+                            (joint->type == urdf::Joint::FLOATING ? "floating" : "planar") +
+                            ", which an arm import does not support (use revolute, continuous, "
+                            "prismatic or fixed)");
+      }
+    }
+  }
+
+  void FindToolLink() {
+    for (const auto& name : kToolLinkNames)
+      if (model_->getLink(name)) {
+        result_.tool_link = name;
+        return;
+      }
+    // the end of the chain: follow the first child (file order) to a leaf
+    urdf::LinkConstSharedPtr link = model_->getRoot();
+    while (!link->child_joints.empty()) link = model_->getLink(ChildJoints(link).front()->child_link_name);
+    result_.tool_link = link->name;
+  }
+
+  // ---- materials and meshes ---------------------------------------------------------------------
+
+  // registers a material and returns its MJCF name ("" for none)
+  std::string MaterialName(const urdf::MaterialSharedPtr& material) {
+    if (!material) return "";
+    const std::string name = result_.robot_name + "_" + (material->name.empty()
+                                                             ? "material" + std::to_string(materials_.size())
+                                                             : material->name);
+    if (!materials_.count(name)) {
+      const auto& c = material->color;
+      // urdfdom stores colours as float: print them at float precision
+      char rgba[96];
+      std::snprintf(rgba, sizeof(rgba), "%.6g %.6g %.6g %.6g", c.r, c.g, c.b, c.a);
+      materials_[name] = "<material name=\"" + Esc(name) + "\" rgba=\"" + rgba + "\"/>";
+    }
+    return name;
+  }
+
+  fs::path ResolveMesh(const std::string& uri, const std::string& where) const {
+    std::vector<fs::path> tried;
+    auto found = [&](const fs::path& p) {
+      tried.push_back(p);
+      return fs::is_regular_file(p);
+    };
+    if (uri.rfind("package://", 0) == 0) {
+      const std::string rest = uri.substr(10);
+      const auto slash = rest.find('/');
+      const std::string package = rest.substr(0, slash);
+      const std::string inner = slash == std::string::npos ? "" : rest.substr(slash + 1);
+      std::vector<std::string> dirs = opt_.package_paths;
+      if (const char* ros = std::getenv("ROS_PACKAGE_PATH")) {
+        std::stringstream list(ros);
+        std::string dir;
+        while (std::getline(list, dir, ':'))
+          if (!dir.empty()) dirs.push_back(dir);
+      }
+      for (const auto& dir : dirs) {
+        if (found(fs::path(dir) / package / inner)) return tried.back();
+        if (fs::path(dir).filename() == package && found(fs::path(dir) / inner)) return tried.back();
+      }
+    } else {
+      std::string file = uri.rfind("file://", 0) == 0 ? uri.substr(7) : uri;
+      const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : urdf_dir_ / file;
+      if (found(p)) return p;
+    }
+    std::string list;
+    for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t.string();
+    throw ImportError(opt_.urdf_path + ": " + where + ": mesh '" + uri + "' not found (looked at: " +
+                      (list.empty() ? "no package path given; use --package-path or ROS_PACKAGE_PATH" : list) + ")");
+  }
+
+  struct MeshAsset {
+    std::string name;
+    TriMesh mesh;
+    bool written = false;
+  };
+
+  // writes the mesh file and its <mesh> asset the first time a geom refers to it
+  void WriteMesh(MeshAsset& asset) {
+    if (asset.written) return;
+    const bool obj = asset.mesh.faces.size() > 200000;  // MuJoCo's STL face limit
+    const fs::path rel = mesh_rel_dir_ / (asset.name + (obj ? ".obj" : ".stl"));
+    if (obj) WriteObj(asset.mesh, (out_dir_ / rel).string());
+    else WriteBinaryStl(asset.mesh, (out_dir_ / rel).string());
+    result_.mesh_files.push_back((out_dir_ / rel).string());
+    mesh_assets_.push_back("<mesh name=\"" + Esc(asset.name) + "\" file=\"" + Esc(rel.generic_string()) + "\"/>");
+    asset.written = true;
+  }
+
+  // loads (once per file and scale) and writes a mesh; returns its asset
+  MeshAsset& Mesh(const urdf::Mesh& geometry, const std::string& where) {
+    const fs::path file = ResolveMesh(geometry.filename, where);
+    const Vec3 scale(geometry.scale.x, geometry.scale.y, geometry.scale.z);
+    const std::string key = file.string() + "|" + Vec(scale);
+    if (auto it = meshes_.find(key); it != meshes_.end()) return it->second;
+    MeshAsset asset;
+    MeshFileInfo info;
+    try {
+      asset.mesh = LoadMeshFile(file.string(), scale, &info);
+    } catch (const std::exception& e) {
+      throw ImportError(opt_.urdf_path + ": " + where + ": " + e.what());
+    }
+    asset.name = result_.robot_name + "_mesh" + std::to_string(meshes_.size()) + "_" + file.stem().string();
+    return meshes_.emplace(key, std::move(asset)).first->second;
+  }
+
+  // ---- geoms -------------------------------------------------------------------------------------
+
+  // one geom element; visual geoms do not collide, collision geoms are not drawn by default
+  std::string Geom(const urdf::GeometrySharedPtr& geometry, const Pose& X_BodyGeom, bool visual,
+                   const std::string& name, const std::string& material, const std::string& where) {
+    std::string type_attrs;
+    Pose X = X_BodyGeom;
+    switch (geometry->type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(*geometry);
+        type_attrs = "type=\"box\" size=\"" + Vec(0.5 * Vec3(b.dim.x, b.dim.y, b.dim.z)) + "\"";
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& c = static_cast<const urdf::Cylinder&>(*geometry);
+        type_attrs = "type=\"cylinder\" size=\"" + Num(c.radius) + " " + Num(0.5 * c.length) + "\"";
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        const auto& s = static_cast<const urdf::Sphere&>(*geometry);
+        type_attrs = "type=\"sphere\" size=\"" + Num(s.radius) + "\"";
+        break;
+      }
+      case urdf::Geometry::MESH: {
+        MeshAsset& asset = Mesh(static_cast<const urdf::Mesh&>(*geometry), where);
+        if (visual || opt_.collision == CollisionMode::kHull) {
+          WriteMesh(asset);
+          type_attrs = "type=\"mesh\" mesh=\"" + Esc(asset.name) + "\"";
+        } else {
+          const FittedPrimitive p = FitPrimitive(asset.mesh);
+          X = X_BodyGeom * p.X_MeshPrim;
+          switch (p.kind) {
+            case FittedPrimitive::Kind::kBox:
+              type_attrs = "type=\"box\" size=\"" + Vec(p.half_extents_m) + "\"";
+              break;
+            case FittedPrimitive::Kind::kCapsule:
+              type_attrs = "type=\"capsule\" size=\"" + Num(p.half_extents_m.x()) + " " +
+                           Num(p.half_extents_m.y()) + "\"";
+              break;
+            case FittedPrimitive::Kind::kSphere:
+              type_attrs = "type=\"sphere\" size=\"" + Num(p.half_extents_m.x()) + "\"";
+              break;
+          }
+        }
+        break;
+      }
+    }
+    std::string s = "<geom name=\"" + Esc(name) + "\" " + type_attrs + " " + PoseAttrs(X);
+    if (visual) {
+      s += " contype=\"0\" conaffinity=\"0\" group=\"2\"";
+      if (!material.empty()) s += " material=\"" + Esc(material) + "\"";
+    } else {
+      s += " group=\"3\" rgba=\"0.5 0.6 0.7 0.4\"";
+    }
+    return s + "/>";
+  }
+
+  // ---- inertia -----------------------------------------------------------------------------------
+
+  // the merged inertial element of a body, or "" for a massless fixed body
+  std::string Inertial(const BodyNode& body) {
+    double mass = 0.0;
+    Vec3 weighted = Vec3::Zero();
+    struct Part { double m; Vec3 c; Mat3 I; };
+    std::vector<Part> parts;
+    for (const auto& [link, X_BodyLink] : body.links) {
+      if (!link->inertial) continue;
+      const auto& in = *link->inertial;
+      const Pose X_BodyInertial = X_BodyLink * ToPose(in.origin);
+      Mat3 I_link;
+      I_link << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      // inertia about the centre of mass, rotated into the body frame: R I R^T
+      const Mat3 R = X_BodyInertial.linear();
+      parts.push_back({in.mass, X_BodyInertial.translation(), R * I_link * R.transpose()});
+      mass += in.mass;
+      weighted += in.mass * X_BodyInertial.translation();
+    }
+    if (mass <= 0.0) {
+      if (!body.joint) return "";
+      result_.warnings.push_back("link '" + body.links.front().link->name + "' has no mass; given " +
+                                 Num(kMinMass_kg) + " kg so that MuJoCo can move it");
+      return "<inertial pos=\"0 0 0\" mass=\"" + Num(kMinMass_kg) + "\" diaginertia=\"" +
+             Vec(Vec3::Constant(kMinInertia_kgm2)) + "\"/>";
+    }
+    const Vec3 com = weighted / mass;
+    // parallel-axis theorem onto the common centre of mass
+    Mat3 I = Mat3::Zero();
+    for (const Part& p : parts) {
+      const Vec3 d = p.c - com;
+      I += p.I + p.m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+    }
+    Eigen::SelfAdjointEigenSolver<Mat3> eig(I);
+    Vec3 moments = eig.eigenvalues();
+    Mat3 axes = eig.eigenvectors();
+    if (axes.determinant() < 0) axes.col(0) *= -1.0;
+    const std::string link_name = body.links.front().link->name;
+    for (int k = 0; k < 3; ++k)
+      if (moments[k] < kMinInertia_kgm2 && body.joint) {
+        result_.warnings.push_back("link '" + link_name + "': principal moment " + Num(moments[k]) +
+                                   " kg m^2 raised to " + Num(kMinInertia_kgm2));
+        moments[k] = kMinInertia_kgm2;
+      }
+    // triangle inequality: the largest moment may not exceed the sum of the two others
+    if (moments[2] > (moments[0] + moments[1]) * (1.0 - kTriangleMargin)) {
+      if (moments[2] > moments[0] + moments[1])
+        result_.warnings.push_back("link '" + link_name + "': principal moments " + Vec(moments) +
+                                   " kg m^2 break the triangle inequality; the largest is set to " +
+                                   Num((moments[0] + moments[1]) * (1.0 - kTriangleMargin)));
+      moments[2] = (moments[0] + moments[1]) * (1.0 - kTriangleMargin);
+    }
+    return "<inertial pos=\"" + Vec(com) + "\" quat=\"" + QuatText(axes) + "\" mass=\"" + Num(mass) +
+           "\" diaginertia=\"" + Vec(moments) + "\"/>";
+  }
+
+  // ---- bodies ------------------------------------------------------------------------------------
+
+  void EmitBody(const BodyNode& body, std::ostringstream& out, int depth) {
+    const std::string pad(static_cast<size_t>(depth) * 2, ' ');
+    const std::string in = pad + "  ";
+    out << pad << "<body name=\"" << Esc(body.name) << "\" " << PoseAttrs(body.X_ParentBody) << ">\n";
+    if (const std::string inertial = Inertial(body); !inertial.empty()) out << in << inertial << "\n";
+    if (body.joint) EmitJoint(*body.joint, out, in);
+    for (const auto& [link, X_BodyLink] : body.links) {
+      for (size_t i = 0; i < link->visual_array.size(); ++i) {
+        const auto& v = *link->visual_array[i];
+        if (!v.geometry) continue;
+        const std::string where = "link '" + link->name + "' <visual> " + std::to_string(i);
+        out << in << Geom(v.geometry, X_BodyLink * ToPose(v.origin), true,
+                          link->name + "_visual" + std::to_string(i), MaterialName(v.material), where)
+            << "\n";
+      }
+      for (size_t i = 0; i < link->collision_array.size(); ++i) {
+        const auto& c = *link->collision_array[i];
+        if (!c.geometry) continue;
+        const std::string where = "link '" + link->name + "' <collision> " + std::to_string(i);
+        out << in << Geom(c.geometry, X_BodyLink * ToPose(c.origin), false,
+                          link->name + "_collision" + std::to_string(i), "", where)
+            << "\n";
+      }
+      // a site at every link origin, and `flange` at the tool frame
+      std::string site = link->name;
+      if (site == "flange" && result_.tool_link != "flange") {
+        site = "flange_link";
+        result_.warnings.push_back("the site of link 'flange' is named 'flange_link'; 'flange' marks "
+                                   "the tool frame at link '" + result_.tool_link + "'");
+      }
+      out << in << "<site name=\"" << Esc(site) << "\" " << PoseAttrs(X_BodyLink)
+          << " size=\"0.005\" group=\"4\"/>\n";
+      if (link->name == result_.tool_link && site != "flange")
+        out << in << "<site name=\"flange\" " << PoseAttrs(X_BodyLink) << " size=\"0.01\" group=\"4\"/>\n";
+    }
+    for (const BodyNode& child : body.children) EmitBody(child, out, depth + 1);
+    out << pad << "</body>\n";
+  }
+
+  void EmitJoint(const urdf::Joint& j, std::ostringstream& out, const std::string& in) {
+    Vec3 axis(j.axis.x, j.axis.y, j.axis.z);
+    if (axis.norm() < 1e-9) throw ImportError(opt_.urdf_path + ": joint '" + j.name + "' has a zero <axis>");
+    axis.normalize();
+    const bool slide = j.type == urdf::Joint::PRISMATIC;
+    const bool limited = j.type != urdf::Joint::CONTINUOUS;
+    double lo = 0, hi = 0, effort = 0, velocity = 0;
+    if (j.limits) {
+      lo = j.limits->lower;
+      hi = j.limits->upper;
+      effort = j.limits->effort;
+      velocity = j.limits->velocity;
+    }
+    if (limited && !(hi > lo))
+      throw ImportError(opt_.urdf_path + ": joint '" + j.name + "' <limit lower=\"" + Num(lo) +
+                        "\" upper=\"" + Num(hi) + "\">: upper must exceed lower");
+    out << in << "<joint name=\"" << Esc(j.name) << "\" type=\"" << (slide ? "slide" : "hinge")
+        << "\" axis=\"" << Vec(axis) << "\"";
+    if (limited) out << " limited=\"true\" range=\"" << Num(lo) << " " << Num(hi) << "\"";
+    else out << " limited=\"false\"";
+    if (j.dynamics && j.dynamics->damping != 0) out << " damping=\"" << Num(j.dynamics->damping) << "\"";
+    if (j.dynamics && j.dynamics->friction != 0) out << " frictionloss=\"" << Num(j.dynamics->friction) << "\"";
+    out << "/>\n";
+
+    JointInfo info{j.name, limited, lo, hi, effort, velocity, slide, j.mimic};
+    joints_.push_back(info);
+    if (j.mimic) {
+      equalities_.push_back("<joint name=\"mimic_" + Esc(j.name) + "\" joint1=\"" + Esc(j.name) +
+                            "\" joint2=\"" + Esc(j.mimic->joint_name) + "\" polycoef=\"" +
+                            Num(j.mimic->offset) + " " + Num(j.mimic->multiplier) + " 0 0 0\"/>");
+    } else {
+      result_.arm_joints.push_back(j.name);
+    }
+  }
+
+  // ---- documents ---------------------------------------------------------------------------------
+
+  std::string Compose(const std::string& bodies) {
+    std::ostringstream x;
+    x << "<!-- " << result_.robot_name << ": imported by `teletwin import` from " << urdf_name_
+      << ". Regenerate rather than edit. -->\n";
+    x << "<mujoco model=\"" << Esc(result_.robot_name) << "\">\n";
+    x << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
+
+    // metadata, per arm joint in chain order
+    std::string names, speeds, accels;
+    std::map<std::string, const JointInfo*> by_name;
+    for (const auto& j : joints_) by_name[j.name] = &j;
+    for (const auto& name : result_.arm_joints) {
+      const JointInfo& j = *by_name[name];
+      double speed = j.slide ? j.velocity * 1000.0 : RadToDeg(j.velocity);
+      if (!(speed > 0)) {
+        result_.warnings.push_back("joint '" + name + "' has no velocity limit; teletwin uses " +
+                                   Num(kDefaultSpeed_deg_s) + " deg/s");
+        speed = kDefaultSpeed_deg_s;
+      }
+      names += (names.empty() ? "" : " ") + name;
+      speeds += (speeds.empty() ? "" : " ") + Num(speed);
+      accels += (accels.empty() ? "" : " ") + Num(kAccelPerSpeed_1_s * speed);
+    }
+    x << "  <custom>\n"
+      << "    <text name=\"teletwin_robot\" data=\"" << Esc(result_.robot_name) << "\"/>\n";
+    if (!names.empty())
+      x << "    <text name=\"teletwin_arm_joints\" data=\"" << Esc(names) << "\"/>\n"
+        << "    <numeric name=\"teletwin_max_speed_deg_s\" data=\"" << speeds << "\"/>\n"
+        << "    <numeric name=\"teletwin_max_accel_deg_s2\" data=\"" << accels << "\"/>\n";
+    x << "    <text name=\"teletwin_maker\" data=\"imported from " << Esc(urdf_name_) << "\"/>\n"
+      << "    <text name=\"teletwin_tool_link\" data=\"" << Esc(result_.tool_link) << "\"/>\n"
+      << "  </custom>\n";
+
+    x << "  <asset>\n";
+    for (const auto& [name, m] : materials_) x << "    " << m << "\n";
+    for (const auto& m : mesh_assets_) x << "    " << m << "\n";
+    x << "  </asset>\n";
+    x << "  <worldbody>\n" << bodies << "  </worldbody>\n";
+    if (!equalities_.empty()) {
+      x << "  <equality>\n";
+      for (const auto& e : equalities_) x << "    " << e << "\n";
+      x << "  </equality>\n";
+    }
+    if (!result_.arm_joints.empty()) {
+      x << "  <!-- position servos: kp = effort / " << Num(kServoFullEffortError_rad)
+        << " (full effort at that error), forcerange = +-effort -->\n  <actuator>\n";
+      for (const auto& name : result_.arm_joints) {
+        const JointInfo& j = *by_name[name];
+        double kp = kDefaultServoKp;
+        if (j.effort > 0) kp = j.effort / kServoFullEffortError_rad;
+        else result_.warnings.push_back("joint '" + name + "' has no effort limit; servo kp " + Num(kp) +
+                                        " and no force limit");
+        x << "    <position name=\"" << Esc(name) << "\" joint=\"" << Esc(name) << "\" kp=\"" << Num(kp) << "\"";
+        if (j.limited) x << " ctrllimited=\"true\" ctrlrange=\"" << Num(j.lower) << " " << Num(j.upper) << "\"";
+        if (j.effort > 0) x << " forcelimited=\"true\" forcerange=\"" << Num(-j.effort) << " " << Num(j.effort) << "\"";
+        x << "/>\n";
+      }
+      x << "  </actuator>\n";
+    }
+    // home: zeros clamped into range; mimic joints follow their source
+    std::map<std::string, double> q;
+    for (const auto& j : joints_) q[j.name] = j.limited ? std::clamp(0.0, j.lower, j.upper) : 0.0;
+    for (const auto& j : joints_)
+      if (j.mimic) {
+        double v = j.mimic->offset + j.mimic->multiplier * q[j.mimic->joint_name];
+        q[j.name] = j.limited ? std::clamp(v, j.lower, j.upper) : v;
+      }
+    std::string qpos, ctrl;
+    for (const auto& j : joints_) qpos += (qpos.empty() ? "" : " ") + Num(q[j.name]);
+    for (const auto& name : result_.arm_joints) ctrl += (ctrl.empty() ? "" : " ") + Num(q[name]);
+    if (!joints_.empty()) {
+      x << "  <keyframe>\n    <key name=\"home\" qpos=\"" << qpos << "\"";
+      if (!ctrl.empty()) x << " ctrl=\"" << ctrl << "\"";
+      x << "/>\n  </keyframe>\n";
+    }
+    x << "</mujoco>\n";
+    return x.str();
+  }
+
+  std::string SceneXml(const fs::path& robot, const fs::path& scene) const {
+    const fs::path scene_dir = scene.parent_path();
+    const std::string include = fs::relative(robot, scene_dir).generic_string();
+    const std::string meshdir = fs::relative(robot.parent_path(), scene_dir).generic_string();
+    const std::string n = Esc(result_.robot_name);
+    std::ostringstream x;
+    x << "<!-- scene for " << n << ": floor and lights around the imported robot -->\n"
+      << "<mujoco model=\"" << n << "_scene\">\n"
+      << "  <compiler angle=\"radian\" autolimits=\"true\" meshdir=\"" << Esc(meshdir) << "\"/>\n"
+      << "  <option timestep=\"0.002\"/>\n"
+      << "  <visual>\n    <headlight diffuse=\"0.6 0.6 0.6\" ambient=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
+      << "  </visual>\n"
+      << "  <asset>\n"
+      << "    <texture name=\"scene_grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.2 0.3 0.4\" "
+         "rgb2=\"0.1 0.2 0.3\" width=\"512\" height=\"512\"/>\n"
+      << "    <material name=\"scene_grid\" texture=\"scene_grid\" texrepeat=\"4 4\" texuniform=\"true\" "
+         "reflectance=\"0.2\"/>\n"
+      << "  </asset>\n"
+      << "  <worldbody>\n"
+      << "    <light name=\"scene_sun\" pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>\n"
+      << "    <light name=\"scene_fill\" pos=\"1.5 1.5 2\" dir=\"-1 -1 -1.3\"/>\n"
+      << "    <geom name=\"scene_floor\" type=\"plane\" size=\"0 0 0.05\" material=\"scene_grid\"/>\n"
+      << "  </worldbody>\n"
+      << "  <include file=\"" << Esc(include) << "\"/>\n"
+      << "</mujoco>\n";
+    return x.str();
+  }
+
+  struct JointInfo {
+    std::string name;
+    bool limited;
+    double lower, upper, effort, velocity;
+    bool slide;
+    urdf::JointMimicSharedPtr mimic;
+  };
+
+  const ImportOptions& opt_;
+  ImportResult result_;
+  urdf::ModelInterfaceSharedPtr model_;
+  std::map<std::string, int> joint_order_;
+  fs::path urdf_dir_, out_dir_, mesh_rel_dir_;
+  std::string urdf_name_;
+  std::map<std::string, std::string> materials_;
+  std::map<std::string, MeshAsset> meshes_;
+  std::vector<std::string> mesh_assets_;
+  std::vector<JointInfo> joints_;
+  std::vector<std::string> equalities_;
+};
+
+}  // namespace
+
+ImportResult ImportUrdf(const ImportOptions& options) { return Importer(options).Run(); }
+
+}  // namespace teletwin::importer
