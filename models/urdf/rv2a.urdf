@@ -62,13 +62,13 @@
       <inertia ixx="0.0325" ixy="0" ixz="0" iyy="0.0325" iyz="0" izz="0.005"/>
     </inertial>
     <visual>
-      <origin xyz="-0.065 0 0.15" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.25"/></geometry>
+      <origin xyz="-0.065 0 0.1" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.2"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="-0.065 0 0.15" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.25"/></geometry>
+      <origin xyz="-0.065 0 0.1" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.2"/></geometry>
     </collision>
   </link>
   <link name="link4">

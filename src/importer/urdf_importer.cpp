@@ -173,11 +173,10 @@ class Importer {
     // materials first (visual geoms refer to them)
     for (const auto& [name, material] : model_->materials_) MaterialName(material);
 
-    std::ostringstream bodies;
-    EmitBody(root, bodies, 2);
-
-    const std::string xml = Compose(bodies.str());
-    AtomicWriteText(out, xml);
+    // pass 1 with the effort rule only, then the servos tuned on the inertia MuJoCo computes
+    AtomicWriteText(out, Emit(root));
+    TuneServos(out);
+    AtomicWriteText(out, Emit(root));
     AtomicWriteText(scene, SceneXml(out, scene));
 
     // verify with MuJoCo itself
@@ -196,6 +195,52 @@ class Importer {
   }
 
  private:
+  // the robot document; idempotent, so it can be emitted again after tuning
+  std::string Emit(const BodyNode& root) {
+    joints_.clear();
+    equalities_.clear();
+    result_.arm_joints.clear();
+    std::ostringstream bodies;
+    EmitBody(root, bodies, 2);
+    return Compose(bodies.str());
+  }
+
+  // kp capped by the joint-space inertia at home, and critical servo damping (see the header)
+  void TuneServos(const fs::path& file) {
+    ModelPtr m;
+    try {
+      m = LoadModel(file.string());
+    } catch (const MujocoError& e) {
+      throw ImportError(std::string("the written model does not load in MuJoCo ") + MujocoVersion() +
+                        ": " + e.what());
+    }
+    DataPtr d = MakeData(m.get());
+    const int key = mj_name2id(m.get(), mjOBJ_KEY, "home");
+    if (key >= 0) mj_resetDataKeyframe(m.get(), d.get(), key);
+    mj_forward(m.get(), d.get());
+    const double dt = m->opt.timestep;
+    for (const auto& name : result_.arm_joints) {
+      const int j = mj_name2id(m.get(), mjOBJ_JOINT, name.c_str());
+      const int dof = m->jnt_dofadr[j];
+      const double M_ii = d->qM[m->dof_Madr[dof]];
+      double kp = kp_.at(name);
+      const double kp_max = M_ii * std::pow(kServoMaxOmegaDt / dt, 2);
+      if (kp > kp_max) {
+        Warn("joint '" + name + "': servo kp " + Num(kp) + " lowered to " + Num(kp_max) +
+             " for stability (joint-space inertia " + Num(M_ii) + " at home, timestep " + Num(dt) + " s)");
+        kp = kp_max;
+      }
+      kp_[name] = kp;
+      servo_damping_[name] = 2.0 * kServoDampingRatio * std::sqrt(kp * M_ii);
+    }
+  }
+
+  // records a warning once
+  void Warn(const std::string& text) {
+    if (std::find(result_.warnings.begin(), result_.warnings.end(), text) == result_.warnings.end())
+      result_.warnings.push_back(text);
+  }
+
   // ---- tree -----------------------------------------------------------------------------------
 
   std::vector<urdf::JointSharedPtr> ChildJoints(const urdf::LinkConstSharedPtr& link) const {
@@ -221,7 +266,7 @@ class Importer {
           BodyNode node;
           node.name = child->name == "base" ? "base_link_" : child->name;
           if (node.name != child->name)
-            result_.warnings.push_back("link 'base' is a moving link; its body is named 'base_link_' "
+            Warn("link 'base' is a moving link; its body is named 'base_link_' "
                                        "because 'base' is the root body");
           node.X_ParentBody = X_BodyLink * X_LinkChild;
           node.joint = joint;
@@ -415,7 +460,7 @@ class Importer {
     }
     if (mass <= 0.0) {
       if (!body.joint) return "";
-      result_.warnings.push_back("link '" + body.links.front().link->name + "' has no mass; given " +
+      Warn("link '" + body.links.front().link->name + "' has no mass; given " +
                                  Num(kMinMass_kg) + " kg so that MuJoCo can move it");
       return "<inertial pos=\"0 0 0\" mass=\"" + Num(kMinMass_kg) + "\" diaginertia=\"" +
              Vec(Vec3::Constant(kMinInertia_kgm2)) + "\"/>";
@@ -434,14 +479,14 @@ class Importer {
     const std::string link_name = body.links.front().link->name;
     for (int k = 0; k < 3; ++k)
       if (moments[k] < kMinInertia_kgm2 && body.joint) {
-        result_.warnings.push_back("link '" + link_name + "': principal moment " + Num(moments[k]) +
+        Warn("link '" + link_name + "': principal moment " + Num(moments[k]) +
                                    " kg m^2 raised to " + Num(kMinInertia_kgm2));
         moments[k] = kMinInertia_kgm2;
       }
     // triangle inequality: the largest moment may not exceed the sum of the two others
     if (moments[2] > (moments[0] + moments[1]) * (1.0 - kTriangleMargin)) {
       if (moments[2] > moments[0] + moments[1])
-        result_.warnings.push_back("link '" + link_name + "': principal moments " + Vec(moments) +
+        Warn("link '" + link_name + "': principal moments " + Vec(moments) +
                                    " kg m^2 break the triangle inequality; the largest is set to " +
                                    Num((moments[0] + moments[1]) * (1.0 - kTriangleMargin)));
       moments[2] = (moments[0] + moments[1]) * (1.0 - kTriangleMargin);
@@ -479,7 +524,7 @@ class Importer {
       std::string site = link->name;
       if (site == "flange" && result_.tool_link != "flange") {
         site = "flange_link";
-        result_.warnings.push_back("the site of link 'flange' is named 'flange_link'; 'flange' marks "
+        Warn("the site of link 'flange' is named 'flange_link'; 'flange' marks "
                                    "the tool frame at link '" + result_.tool_link + "'");
       }
       out << in << "<site name=\"" << Esc(site) << "\" " << PoseAttrs(X_BodyLink)
@@ -511,7 +556,9 @@ class Importer {
         << "\" axis=\"" << Vec(axis) << "\"";
     if (limited) out << " limited=\"true\" range=\"" << Num(lo) << " " << Num(hi) << "\"";
     else out << " limited=\"false\"";
-    if (j.dynamics && j.dynamics->damping != 0) out << " damping=\"" << Num(j.dynamics->damping) << "\"";
+    const double damping = (j.dynamics ? j.dynamics->damping : 0.0) +
+                           (servo_damping_.count(j.name) ? servo_damping_.at(j.name) : 0.0);
+    if (damping != 0) out << " damping=\"" << Num(damping) << "\"";
     if (j.dynamics && j.dynamics->friction != 0) out << " frictionloss=\"" << Num(j.dynamics->friction) << "\"";
     out << "/>\n";
 
@@ -543,7 +590,7 @@ class Importer {
       const JointInfo& j = *by_name[name];
       double speed = j.slide ? j.velocity * 1000.0 : RadToDeg(j.velocity);
       if (!(speed > 0)) {
-        result_.warnings.push_back("joint '" + name + "' has no velocity limit; teletwin uses " +
+        Warn("joint '" + name + "' has no velocity limit; teletwin uses " +
                                    Num(kDefaultSpeed_deg_s) + " deg/s");
         speed = kDefaultSpeed_deg_s;
       }
@@ -573,13 +620,16 @@ class Importer {
     }
     if (!result_.arm_joints.empty()) {
       x << "  <!-- position servos: kp = effort / " << Num(kServoFullEffortError_rad)
-        << " (full effort at that error), forcerange = +-effort -->\n  <actuator>\n";
+        << " (full effort at that error) capped at M_ii (" << Num(kServoMaxOmegaDt)
+      << " / timestep)^2, critical damping added to the joint damping, forcerange = +-effort -->\n  <actuator>\n";
       for (const auto& name : result_.arm_joints) {
         const JointInfo& j = *by_name[name];
-        double kp = kDefaultServoKp;
-        if (j.effort > 0) kp = j.effort / kServoFullEffortError_rad;
-        else result_.warnings.push_back("joint '" + name + "' has no effort limit; servo kp " + Num(kp) +
-                                        " and no force limit");
+        if (!kp_.count(name)) {
+          kp_[name] = j.effort > 0 ? j.effort / kServoFullEffortError_rad : kDefaultServoKp;
+          if (!(j.effort > 0))
+            Warn("joint '" + name + "' has no effort limit; servo kp " + Num(kDefaultServoKp) + " and no force limit");
+        }
+        const double kp = kp_.at(name);
         x << "    <position name=\"" << Esc(name) << "\" joint=\"" << Esc(name) << "\" kp=\"" << Num(kp) << "\"";
         if (j.limited) x << " ctrllimited=\"true\" ctrlrange=\"" << Num(j.lower) << " " << Num(j.upper) << "\"";
         if (j.effort > 0) x << " forcelimited=\"true\" forcerange=\"" << Num(-j.effort) << " " << Num(j.effort) << "\"";
@@ -654,6 +704,8 @@ class Importer {
   std::vector<std::string> mesh_assets_;
   std::vector<JointInfo> joints_;
   std::vector<std::string> equalities_;
+  std::map<std::string, double> kp_;             // servo stiffness per arm joint
+  std::map<std::string, double> servo_damping_;  // servo damping added to the joint's damping
 };
 
 }  // namespace

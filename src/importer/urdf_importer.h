@@ -46,10 +46,16 @@ struct ImportError : std::runtime_error {
 // verify them. Throws ImportError.
 ImportResult ImportUrdf(const ImportOptions& options);
 
-// Position-servo stiffness rule, N m/rad (or N/m): full effort at kServoFullEffortError_rad of
-// error, i.e. kp = effort / 0.1; joints without an effort limit get kDefaultServoKp.
+// Position-servo rule, N m/rad (or N/m). kp = effort / kServoFullEffortError_rad (full effort at
+// 0.1 rad of error; kDefaultServoKp without an effort limit), capped at M_ii (kServoMaxOmegaDt /
+// timestep)^2 with M_ii the joint-space inertia at home, and a critically damped servo: joint
+// damping += 2 kServoDampingRatio sqrt(kp M_ii). MuJoCo 2.2's <position> has no kv, and its
+// Euler integrator treats joint damping implicitly, which keeps the critically damped servo
+// stable up to omega*dt ~ 4 (checked by the eigenvalues of the discrete update); 2 is half that.
 constexpr double kServoFullEffortError_rad = 0.1;
 constexpr double kDefaultServoKp = 100.0;
+constexpr double kServoMaxOmegaDt = 2.0;
+constexpr double kServoDampingRatio = 1.0;
 // The teletwin acceleration limit for imported arms, which URDF cannot state: top speed reached in
 // 0.25 s, i.e. max_accel = 4 /s * max_speed.
 constexpr double kAccelPerSpeed_1_s = 4.0;
