@@ -172,7 +172,8 @@ TEST_P(ArmImport, MassesLimitsServosAndInertiaMatchTheUrdf) {
   const mjModel* m = model_.get();
   for (const auto& [name, link] : urdf_->links_) {
     // every link with mass is a moving body in these arms (their fixed links are massless)
-    const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    const std::string body_name = name == urdf_->getRoot()->name ? "base" : name;
+    const int body = mj_name2id(m, mjOBJ_BODY, body_name.c_str());
     if (!link->inertial) continue;
     ASSERT_GE(body, 0) << name;
     EXPECT_NEAR(m->body_mass[body], link->inertial->mass, kTextTol) << name;
