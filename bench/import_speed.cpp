@@ -1,0 +1,187 @@
+// Import speed of a six-axis arm with meshes, and the mj_step rate of the imported model next to
+// a hand-written primitive model of the same arm, measured in the same run (ratio printed).
+//
+// The arm is models/urdf/ur5.urdf with every cylinder replaced by a generated convex mesh
+// (ASCII STL in millimetres, 256 sides, URDF scale 0.001), so the import exercises mesh reading,
+// unit scaling, binary STL writing and MuJoCo verification.
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <regex>
+#include <sstream>
+
+#include "importer/urdf_importer.h"
+#include "twin/mujoco_model.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using teletwin::importer::CollisionMode;
+
+constexpr int kMeshSides = 256;
+constexpr int kStepsPerRatioRun = 20000;
+
+// ASCII STL of a closed cylinder along z, centred, in millimetres
+std::string CylinderStlMm(double radius_mm, double length_mm) {
+  std::ostringstream s;
+  s << "solid cylinder\n";
+  auto tri = [&](double ax, double ay, double az, double bx, double by, double bz, double cx, double cy, double cz) {
+    s << " facet normal 0 0 0\n  outer loop\n   vertex " << ax << " " << ay << " " << az << "\n   vertex " << bx
+      << " " << by << " " << bz << "\n   vertex " << cx << " " << cy << " " << cz << "\n  endloop\n endfacet\n";
+  };
+  const double h = 0.5 * length_mm;
+  for (int i = 0; i < kMeshSides; ++i) {
+    const double a0 = 2 * std::numbers::pi * i / kMeshSides, a1 = 2 * std::numbers::pi * (i + 1) / kMeshSides;
+    const double x0 = radius_mm * std::cos(a0), y0 = radius_mm * std::sin(a0);
+    const double x1 = radius_mm * std::cos(a1), y1 = radius_mm * std::sin(a1);
+    tri(x0, y0, -h, x1, y1, -h, x0, y0, h);
+    tri(x1, y1, -h, x1, y1, h, x0, y0, h);
+    tri(0, 0, -h, x1, y1, -h, x0, y0, -h);
+    tri(0, 0, h, x0, y0, h, x1, y1, h);
+  }
+  s << "endsolid cylinder\n";
+  return s.str();
+}
+
+// the UR5 URDF with meshes, written once into the build tree; returns its path
+std::string MeshedUr5() {
+  static const std::string path = [] {
+    const fs::path dir = fs::temp_directory_path() / ("teletwin_bench_import_" + std::to_string(::getpid()));
+    fs::create_directories(dir / "meshes");
+    std::ifstream in(fs::path(TELETWIN_SOURCE_DIR_STR) / "models/urdf/ur5.urdf");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string urdf = text.str(), out;
+    const std::regex cyl(R"re(<cylinder radius="([0-9.]+)" length="([0-9.]+)"/>)re");
+    std::smatch m;
+    int n = 0;
+    while (std::regex_search(urdf, m, cyl)) {
+      const std::string file = "meshes/cyl" + std::to_string(n++) + ".stl";
+      std::ofstream(dir / file) << CylinderStlMm(1000 * std::stod(m[1]), 1000 * std::stod(m[2]));
+      out += m.prefix().str() + "<mesh filename=\"" + file + "\" scale=\"0.001 0.001 0.001\"/>";
+      urdf = m.suffix().str();
+    }
+    out += urdf;
+    std::ofstream(dir / "ur5_meshes.urdf") << out;
+    return (dir / "ur5_meshes.urdf").string();
+  }();
+  return path;
+}
+
+std::string Imported(CollisionMode mode) {
+  const fs::path dir = fs::path(MeshedUr5()).parent_path() / (mode == CollisionMode::kHull ? "hull" : "prim");
+  teletwin::importer::ImportOptions o;
+  o.urdf_path = MeshedUr5();
+  o.out_path = (dir / "robots" / "ur5m.xml").string();
+  o.collision = mode;
+  return teletwin::importer::ImportUrdf(o).scene_path;
+}
+
+// the same arm written by hand: DH frames, capsules, position servos
+const char* kHandWrittenUr5 = R"(<mujoco model="ur5_hand">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.002"/>
+  <worldbody>
+    <geom name="floor" type="plane" size="0 0 0.05"/>
+    <body name="base">
+      <geom type="cylinder" size="0.07 0.04" pos="0 0 0.04"/>
+      <body name="shoulder_link">
+        <inertial pos="0 0 0.06" mass="3.7" diaginertia="0.0103 0.0103 0.0067"/>
+        <joint name="joint1" axis="0 0 1" range="-6.28 6.28" damping="30"/>
+        <geom type="capsule" size="0.06 0.05" pos="0 0 0.05"/>
+        <body name="upper_arm_link" pos="0 0 0.089159" quat="0.7071068 0.7071068 0 0">
+          <inertial pos="-0.2125 0 0.136" mass="8.393" diaginertia="0.0127 0.1327 0.1327"/>
+          <joint name="joint2" axis="0 0 1" range="-6.28 6.28" damping="60"/>
+          <geom type="capsule" fromto="0 0 0.136 -0.425 0 0.136" size="0.055"/>
+          <body name="forearm_link" pos="-0.425 0 0">
+            <inertial pos="-0.196 0 0.016" mass="2.275" diaginertia="0.0049 0.0312 0.0312"/>
+            <joint name="joint3" axis="0 0 1" range="-6.28 6.28" damping="30"/>
+            <geom type="capsule" fromto="0 0 0.016 -0.39225 0 0.016" size="0.04"/>
+            <body name="wrist_1_link" pos="-0.39225 0 0">
+              <inertial pos="0 0 0.1" mass="1.219" diaginertia="0.0015 0.0015 0.001"/>
+              <joint name="joint4" axis="0 0 1" range="-6.28 6.28" damping="5"/>
+              <geom type="capsule" size="0.04 0.04" pos="0 0 0.1"/>
+              <body name="wrist_2_link" pos="0 0 0.10915" quat="0.7071068 0.7071068 0 0">
+                <inertial pos="0 0 0.08" mass="1.219" diaginertia="0.0015 0.0015 0.001"/>
+                <joint name="joint5" axis="0 0 1" range="-6.28 6.28" damping="5"/>
+                <geom type="capsule" size="0.04 0.04" pos="0 0 0.08"/>
+                <body name="wrist_3_link" pos="0 0 0.09465" quat="0.7071068 -0.7071068 0 0">
+                  <inertial pos="0 0 0.06" mass="0.1879" diaginertia="0.0001 0.0001 0.0001"/>
+                  <joint name="joint6" axis="0 0 1" range="-6.28 6.28" damping="1"/>
+                  <geom type="cylinder" size="0.032 0.02" pos="0 0 0.06"/>
+                  <site name="flange" pos="0 0 0.0823"/>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <position joint="joint1" kp="1500" forcerange="-150 150"/>
+    <position joint="joint2" kp="1500" forcerange="-150 150"/>
+    <position joint="joint3" kp="1500" forcerange="-150 150"/>
+    <position joint="joint4" kp="280" forcerange="-28 28"/>
+    <position joint="joint5" kp="280" forcerange="-28 28"/>
+    <position joint="joint6" kp="100" forcerange="-28 28"/>
+  </actuator>
+</mujoco>
+)";
+
+// steps a model from a slightly bent pose with the servos holding it; returns steps per second
+double StepRate(const mjModel* m, int steps) {
+  teletwin::DataPtr d = teletwin::MakeData(m);
+  for (int i = 0; i < m->nu; ++i) d->ctrl[i] = 0.3;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < steps; ++i) mj_step(m, d.get());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return steps / s;
+}
+
+void BM_ImportUr5WithMeshes(benchmark::State& state) {
+  const CollisionMode mode = state.range(0) ? CollisionMode::kPrimitives : CollisionMode::kHull;
+  for (auto _ : state) benchmark::DoNotOptimize(Imported(mode));
+  state.SetLabel(mode == CollisionMode::kHull ? "collision=hull" : "collision=primitives");
+}
+BENCHMARK(BM_ImportUr5WithMeshes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_Step(benchmark::State& state) {
+  teletwin::ModelPtr m = state.range(0) == 0   ? teletwin::LoadModelFromString(kHandWrittenUr5)
+                         : state.range(0) == 1 ? teletwin::LoadModel(Imported(CollisionMode::kHull))
+                                               : teletwin::LoadModel(Imported(CollisionMode::kPrimitives));
+  teletwin::DataPtr d = teletwin::MakeData(m.get());
+  for (int i = 0; i < m->nu; ++i) d->ctrl[i] = 0.3;
+  for (auto _ : state) mj_step(m.get(), d.get());
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(state.range(0) == 0 ? "hand-written primitives" : state.range(0) == 1 ? "imported, mesh hulls" : "imported, fitted primitives");
+}
+BENCHMARK(BM_Step)->Arg(0)->Arg(1)->Arg(2);
+
+// the ratio against the hand-written baseline, both measured back to back in this benchmark
+void BM_StepRatioImportedOverHandWritten(benchmark::State& state) {
+  teletwin::ModelPtr hand = teletwin::LoadModelFromString(kHandWrittenUr5);
+  teletwin::ModelPtr hull = teletwin::LoadModel(Imported(CollisionMode::kHull));
+  teletwin::ModelPtr prim = teletwin::LoadModel(Imported(CollisionMode::kPrimitives));
+  double r_hull = 0, r_prim = 0, base = 0;
+  for (auto _ : state) {
+    base = StepRate(hand.get(), kStepsPerRatioRun);
+    r_hull = StepRate(hull.get(), kStepsPerRatioRun);
+    r_prim = StepRate(prim.get(), kStepsPerRatioRun);
+  }
+  state.counters["hand_steps_per_s"] = base;
+  state.counters["hull_steps_per_s"] = r_hull;
+  state.counters["prim_steps_per_s"] = r_prim;
+  state.counters["hull_over_hand"] = r_hull / base;
+  state.counters["prim_over_hand"] = r_prim / base;
+}
+BENCHMARK(BM_StepRatioImportedOverHandWritten)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
