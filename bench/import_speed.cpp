@@ -93,7 +93,7 @@ const char* kHandWrittenUr5 = R"(<mujoco model="ur5_hand">
       <body name="shoulder_link">
         <inertial pos="0 0 0.06" mass="3.7" diaginertia="0.0103 0.0103 0.0067"/>
         <joint name="joint1" axis="0 0 1" range="-6.28 6.28" damping="30"/>
-        <geom type="capsule" size="0.06 0.05" pos="0 0 0.05"/>
+        <geom type="capsule" size="0.06 0.03" pos="0 0 0.09"/>
         <body name="upper_arm_link" pos="0 0 0.089159" quat="0.7071068 0.7071068 0 0">
           <inertial pos="-0.2125 0 0.136" mass="8.393" diaginertia="0.0127 0.1327 0.1327"/>
           <joint name="joint2" axis="0 0 1" range="-6.28 6.28" damping="60"/>
@@ -134,10 +134,15 @@ const char* kHandWrittenUr5 = R"(<mujoco model="ur5_hand">
 </mujoco>
 )";
 
-// steps a model from a slightly bent pose with the servos holding it; returns steps per second
+// servo targets: upper arm raised, everything else at zero; the arm touches nothing there
+void SetTargets(const mjModel* m, mjData* d) {
+  for (int i = 0; i < m->nu; ++i) d->ctrl[i] = i == 1 ? -std::numbers::pi / 2 : 0.0;
+}
+
+// steps a model with the servos driving it to the targets; returns steps per second
 double StepRate(const mjModel* m, int steps) {
   teletwin::DataPtr d = teletwin::MakeData(m);
-  for (int i = 0; i < m->nu; ++i) d->ctrl[i] = 0.3;
+  SetTargets(m, d.get());
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i) mj_step(m, d.get());
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -156,7 +161,7 @@ void BM_Step(benchmark::State& state) {
                          : state.range(0) == 1 ? teletwin::LoadModel(Imported(CollisionMode::kHull))
                                                : teletwin::LoadModel(Imported(CollisionMode::kPrimitives));
   teletwin::DataPtr d = teletwin::MakeData(m.get());
-  for (int i = 0; i < m->nu; ++i) d->ctrl[i] = 0.3;
+  SetTargets(m.get(), d.get());
   for (auto _ : state) mj_step(m.get(), d.get());
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(state.range(0) == 0 ? "hand-written primitives" : state.range(0) == 1 ? "imported, mesh hulls" : "imported, fitted primitives");

@@ -16,13 +16,13 @@
       <inertia ixx="0.0102675" ixy="0" ixz="0" iyy="0.0102675" iyz="0" izz="0.00666"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.045" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.15"/></geometry>
+      <origin xyz="0 0 0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.14"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.045" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.15"/></geometry>
+      <origin xyz="0 0 0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.14"/></geometry>
     </collision>
   </link>
   <link name="upper_arm_link">
