@@ -14,6 +14,7 @@
 #include <numbers>
 #include <regex>
 #include <sstream>
+#include <unistd.h>
 
 #include "importer/urdf_importer.h"
 #include "twin/mujoco_model.h"
@@ -48,10 +49,20 @@ std::string CylinderStlMm(double radius_mm, double length_mm) {
   return s.str();
 }
 
-// the UR5 URDF with meshes, written once into the build tree; returns its path
+// a temporary folder for this run, removed at exit
+const fs::path& WorkDir() {
+  struct Dir {
+    fs::path path = fs::temp_directory_path() / ("teletwin_bench_import_" + std::to_string(::getpid()));
+    ~Dir() { fs::remove_all(path); }
+  };
+  static const Dir dir;
+  return dir.path;
+}
+
+// the UR5 URDF with meshes, written once into the run's folder; returns its path
 std::string MeshedUr5() {
   static const std::string path = [] {
-    const fs::path dir = fs::temp_directory_path() / ("teletwin_bench_import_" + std::to_string(::getpid()));
+    const fs::path dir = WorkDir();
     fs::create_directories(dir / "meshes");
     std::ifstream in(fs::path(TELETWIN_SOURCE_DIR_STR) / "models/urdf/ur5.urdf");
     std::stringstream text;

@@ -78,6 +78,19 @@ TEST(UrdfErrors, MissingFileAndBadXml) {
   }
 }
 
+TEST(UrdfErrors, UnreadableMeshNamesLinkAndFile) {
+  const fs::path dir = OutDir("error_unreadable_mesh");
+  WriteText(dir / "garbage.stl", "this is not a mesh\n");
+  WriteText(dir / "r.urdf", R"(<robot name="r"><link name="base_link">
+    <collision><geometry><mesh filename="garbage.stl"/></geometry></collision></link></robot>)");
+  try {
+    Import((dir / "r.urdf").string(), dir, "r");
+    ADD_FAILURE() << "a garbage mesh imported";
+  } catch (const ImportError& e) {
+    ExpectMentions(e.what(), {"r.urdf", "link 'base_link' <collision> 0", "garbage.stl"});
+  }
+}
+
 TEST(UrdfWarnings, UnsupportedElementsInOneWarning) {
   const fs::path dir = OutDir("warning_unsupported");
   const ImportResult r = Import(DataFile("urdf/unsupported.urdf"), dir, "unsupported");
