@@ -51,6 +51,14 @@ Gesture GestureRecognizer::Update(const std::array<double, kFingerCount>& flex) 
   if (invalid) ++invalid_samples_;
   // dwell: a change is reported on the dwell_samples-th consecutive sample showing it
   candidate_ = ClassifyFingers(closed_);
+  // gesture 1 is a configuration the hand passes through while closing or opening a fist, so
+  // entering it needs every finger clearly settled (index above its close threshold, the others
+  // below their open thresholds); once reported it is kept by the finger hysteresis alone
+  if (candidate_ == Gesture::k1 && current_ != Gesture::k1) {
+    bool settled = flex[kIndex] > config_.close_threshold[kIndex];
+    for (int f : {kThumb, kMiddle, kRing, kLittle}) settled &= flex[f] < config_.open_threshold[f];
+    if (!settled) candidate_ = Gesture::kNone;
+  }
   if (candidate_ == current_) {
     pending_count_ = 0;
     pending_ = current_;

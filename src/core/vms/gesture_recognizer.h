@@ -3,6 +3,8 @@
 // flexion sensor per finger, scaled to 0 (open) .. 1 (closed). A finger is closed above its close
 // threshold and open below its open threshold (hysteresis band in between keeps the last state);
 // a new gesture is reported after it has been seen for dwell_samples consecutive samples.
+// Gesture 1 (index only) is also what a hand shows for a moment while closing or opening a fist,
+// so entering it needs every finger outside the hysteresis band.
 
 #include <array>
 #include <cstdint>
