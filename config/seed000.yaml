@@ -1,0 +1,47 @@
+# seed 000 — Virtual Manipulation System (VMS) for the Mitsubishi RV-2A.
+# Defaults of teletwin::vms::VmsConfig (src/core/vms/vms_config.h); tests/vms/config_test.cpp
+# checks that the two agree. Units are in the key names; degrees only where the seed gives them.
+# Decisions Dn and misprints Mn: docs/SEED000.md.
+
+# --- Table 4.1: parameters of the virtual manipulation system ---
+spring_N_per_m: 30.0            # Table 4.1 "spring coefficient of the virtual hands", k of eq. 2.2
+wall_stiffness: 0.3             # Table 4.1 "stiffness coefficient of the virtual wall 3/10":
+                                #   1/K of eq. 2.7 (K = 10/3) and d of eq. 2.9 (D4)
+selection_region_m: 0.20        # Table 4.1 "selection region 20 cm"
+sphere_radius_m: 0.10           # Table 4.1 "attractive force sphere radius 10 cm", rho of eq. 2.7
+inertia_table: [15, 10, 5, 20, 1, 1]        # Table 4.1 I_1..I_6 as printed ("kg s^2")
+damping_table: [100, 100, 100, 300, 50, 50] # Table 4.1 b_1..b_6 as printed ("N s/deg")
+table_to_si_scale: 0.01         # D5: I_i [N m s^2/rad] = 0.01 * table, b_i [N m s/rad] = 0.01 * table
+
+# --- Table 3.4: RV-2A specifications (J2 convention of seed 000: -45..+135 deg) ---
+lower_deg: [-160, -45, 50, -160, -120, -200]   # Table 3.4 working area, lower bounds
+upper_deg: [160, 135, 170, 160, 120, 200]      # Table 3.4 working area, upper bounds
+max_speed_deg_s: [150, 150, 180, 240, 180, 330] # Table 3.4 maximum speed
+max_accel_deg_s2: [600, 600, 720, 960, 720, 1320] # not in the seed (D6): full speed in 0.25 s
+
+# --- section 3.4: robot controller ---
+cycle_s: 0.0071                 # section 3.4 "motion movement control cycle, about 7.1 ms"
+
+# --- sections 2.3, 4.2: virtual fixture per scenario (cases 1-1/1-3/2-1 on, 1-2/1-4/2-2 off) ---
+fixture: off                    # off | sphere | tunnel
+
+# --- section 3.2, Table 3.3: 5DT Data Glove 5 Ultra gestures (D7) ---
+# Table 3.3 gives no thresholds: 12-bit A/D (8-bit minimum dynamic range), >= 60 Hz sampling.
+# Values below are teletwin's, on sensor values scaled to 0 (open) .. 1 (closed), per finger
+# thumb, index, middle, ring, little.
+glove_sample_rate_hz: 60        # Table 3.3 "sampled at least 60 times per second"
+glove_resolution_bits: 8        # Table 3.3 minimum dynamic range (12-bit A/D)
+gesture_close_threshold: [0.6, 0.6, 0.6, 0.6, 0.6]  # closed above (section 3.2 "upper threshold")
+gesture_open_threshold: [0.4, 0.4, 0.4, 0.4, 0.4]   # open below (hysteresis band in between)
+gesture_dwell_samples: 3        # a new gesture must persist 3 samples (33 ms latency at 60 Hz)
+
+# --- Table 3.1: FASTRAK update rate vs number of receivers (all receivers share it) ---
+tracker_rate_hz_by_receivers: [120, 60, 40, 30]   # Table 3.1: 1, 2, 3, 4 receivers
+tracker_receivers: 3            # section 3.1: head and two hands -> 40 Hz
+tracker_latency_s: 0.004        # Table 3.2 "latency 4 milliseconds"
+
+# --- Table 4.2: subject profiles (for experiment replays; not used by the pure core) ---
+subjects:
+  - {id: A, gender: male, age: 23, hand: right, vms_experience: false, teach_box_experience: true, keyboard_experience: true}
+  - {id: B, gender: male, age: 23, hand: right, vms_experience: false, teach_box_experience: true, keyboard_experience: true}
+  - {id: C, gender: male, age: 24, hand: right, vms_experience: true, teach_box_experience: true, keyboard_experience: true}
