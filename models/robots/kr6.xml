@@ -19,7 +19,9 @@
 -->
 <mujoco model="kr6">
   <compiler angle="degree" autolimits="true"/>
-  <option timestep="0.001"/>
+  <!-- elliptic friction cones with impratio 10: without them a squeezed light object creeps out
+       of the pads at mm/s (MuJoCo's soft friction); scenarios may override the time step -->
+  <option timestep="0.001" cone="elliptic" impratio="10"/>
 
   <default>
     <default class="kr6">
@@ -33,7 +35,7 @@
       </default>
       <default class="kr6_pad">
         <geom type="box" rgba="0.15 0.15 0.15 1" condim="4" friction="1.5 0.02 0.001"
-              solimp="0.95 0.99 0.001" solref="0.004 1"/>
+              solimp="0.99 0.9999 0.0005" solref="0.002 1"/>
       </default>
       <default class="kr6_finger">
         <geom type="box" rgba="0.3 0.3 0.32 1"/>
@@ -52,34 +54,34 @@
       <body name="link1">
         <!-- 14 kg estimate: carousel with A2, A3 motors; cylinder r 100 mm, h 300 mm -->
         <inertial pos="0.01 0 0.3" mass="14" diaginertia="0.14 0.14 0.07"/>
-        <joint name="A1" class="kr6_main" axis="0 0 -1" range="-170 170" damping="8"/>
+        <joint name="A1" class="kr6_main" axis="0 0 -1" range="-170 170" damping="12.7"/>
         <geom name="link1_carousel" type="cylinder" fromto="0 0 0.2 0 0 0.33" size="0.1"/>
         <geom name="link1_shoulder" type="cylinder" fromto="0.025 -0.1 0.4 0.025 0.09 0.4" size="0.08"/>
 
         <body name="link2" pos="0.025 0 0.4" euler="0 -90 0">
           <!-- 8 kg estimate: link arm 455 mm; rod r 60 mm -->
           <inertial pos="0.2 0 0" mass="8" diaginertia="0.0144 0.145 0.145"/>
-          <joint name="A2" class="kr6_main" axis="0 1 0" range="-190 45" ref="-90" damping="14"/>
+          <joint name="A2" class="kr6_main" axis="0 1 0" range="-190 45" ref="-90" damping="22.9"/>
           <geom name="link2_arm" fromto="0.08 0 0 0.38 0 0" size="0.06"/>
 
           <body name="link3" pos="0.455 0 0" euler="0 90 0">
             <!-- 7 kg estimate: arm housing with A4..A6 motors; box 160 x 140 x 140 mm -->
             <inertial pos="0.03 0 0.025" mass="7" diaginertia="0.0229 0.0264 0.0264"/>
-            <joint name="A3" class="kr6_main" axis="0 1 0" range="-120 156" ref="90" damping="6"/>
+            <joint name="A3" class="kr6_main" axis="0 1 0" range="-120 156" ref="90" damping="9.5"/>
             <geom name="link3_hub" type="cylinder" fromto="0 -0.07 0 0 0.07 0" size="0.07"/>
             <geom name="link3_housing" type="box" pos="0.03 0 0.03" size="0.07 0.06 0.06"/>
 
             <body name="link4" pos="0.1 0 0.035">
               <!-- 4 kg estimate: arm (forearm) with wrist fork; cylinder r 50 mm, 300 mm -->
               <inertial pos="0.15 0 0" mass="4" diaginertia="0.005 0.0325 0.0325"/>
-              <joint name="A4" class="kr6_wrist" axis="-1 0 0" range="-185 185" damping="1.5"/>
+              <joint name="A4" class="kr6_wrist" axis="-1 0 0" range="-185 185" damping="2.4"/>
               <geom name="link4_arm" fromto="0.02 0 0 0.24 0 0" size="0.05"/>
               <geom name="link4_fork" type="box" pos="0.3 0 0" size="0.03 0.05 0.04"/>
 
               <body name="link5" pos="0.32 0 0" euler="0 90 0">
                 <!-- 2 kg estimate: in-line wrist; cylinder r 40 mm, h 100 mm -->
                 <inertial pos="0.02 0 0" mass="2" diaginertia="0.0016 0.0025 0.0025"/>
-                <joint name="A5" class="kr6_wrist" axis="0 1 0" range="-120 120" ref="90" damping="1.5"/>
+                <joint name="A5" class="kr6_wrist" axis="0 1 0" range="-120 120" ref="90" damping="2.4"/>
                 <geom name="link5_hub" type="cylinder" fromto="0 -0.04 0 0 0.04 0" size="0.04"/>
                 <geom name="link5_wrist" fromto="0 0 0 0.06 0 0" size="0.035"/>
 
@@ -87,7 +89,7 @@
                 <body name="link6" pos="0.08 0 0" quat="0.7071067811865476 0 0.7071067811865476 0">
                   <!-- 1.2 kg estimate: flange 0.2 kg + gripper body 1.0 kg (box 80 x 140 x 80 mm) -->
                   <inertial pos="0 0 0.03267" mass="1.2" diaginertia="0.00249 0.00139 0.00217"/>
-                  <joint name="A6" class="kr6_wrist" axis="0 0 -1" range="-350 350" damping="0.47"/>
+                  <joint name="A6" class="kr6_wrist" axis="0 0 -1" range="-350 350" damping="0.75"/>
                   <geom name="link6_flange" type="cylinder" fromto="0 0 -0.008 0 0 0" size="0.025"/>
                   <geom name="gripper_palm" type="box" pos="0 0 0.04" size="0.04 0.07 0.04"/>
                   <site name="flange" pos="0 0 0" size="0.005" rgba="1 0 0 1"/>
@@ -117,13 +119,24 @@
   </worldbody>
 
   <contact>
+    <!-- base is welded to the world, so MuJoCo's parent filter does not cover base-link1 -->
+    <exclude body1="base" body2="link1"/>
     <exclude body1="finger_left" body2="finger_right"/>
   </contact>
 
   <equality>
     <!-- the right finger mirrors the left one -->
-    <joint name="finger_coupling" joint1="finger_right" joint2="finger_left" polycoef="0 1 0 0 0"/>
+    <joint name="finger_coupling" joint1="finger_right" joint2="finger_left" polycoef="0 1 0 0 0"
+           solref="0.002 1" solimp="0.99 0.999 0.0005"/>
   </equality>
+
+  <tendon>
+    <!-- mean finger position (m): the gripper servo pushes both fingers with half its force each -->
+    <fixed name="gripper">
+      <joint joint="finger_left" coef="0.5"/>
+      <joint joint="finger_right" coef="0.5"/>
+    </fixed>
+  </tendon>
 
   <!-- position servos; ctrl in rad (m for the gripper), forcerange = estimated torque limits (N m) -->
   <actuator>
@@ -133,8 +146,8 @@
     <position name="A4" joint="A4" kp="20000" ctrlrange="-3.2288591 3.2288591" forcerange="-40 40"/>
     <position name="A5" joint="A5" kp="20000" ctrlrange="-2.0943951 2.0943951" forcerange="-40 40"/>
     <position name="A6" joint="A6" kp="5000" ctrlrange="-6.1086524 6.1086524" forcerange="-20 20"/>
-    <!-- gripper: 2000 N/m, at most 80 N on the left finger (40 N per pad), estimate -->
-    <position name="gripper" joint="finger_left" kp="2000" ctrlrange="0 0.05" forcerange="-80 80"/>
+    <!-- gripper: 2000 N/m, at most 40 N, half of it on each finger, estimate -->
+    <position name="gripper" tendon="gripper" kp="2000" ctrlrange="0 0.05" forcerange="-40 40"/>
   </actuator>
 
   <keyframe>

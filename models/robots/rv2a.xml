@@ -19,7 +19,9 @@
 -->
 <mujoco model="rv2a">
   <compiler angle="degree" autolimits="true"/>
-  <option timestep="0.001"/>
+  <!-- elliptic friction cones with impratio 10: without them a squeezed light object creeps out
+       of the pads at mm/s (MuJoCo's soft friction); scenarios may override the time step -->
+  <option timestep="0.001" cone="elliptic" impratio="10"/>
 
   <default>
     <default class="rv2a">
@@ -27,7 +29,7 @@
       <joint type="hinge" limited="true"/>
       <default class="rv2a_pad">
         <geom type="box" rgba="0.15 0.15 0.15 1" condim="4" friction="1.5 0.02 0.001"
-              solimp="0.95 0.99 0.001" solref="0.004 1"/>
+              solimp="0.99 0.9999 0.0005" solref="0.002 1"/>
       </default>
       <default class="rv2a_finger">
         <geom type="box" rgba="0.4 0.4 0.45 1"/>
@@ -47,7 +49,7 @@
         <!-- 9 kg estimate: turret with J2 motor; cylinder r 80 mm, h 220 mm -->
         <inertial pos="0.03 0 0.3" mass="9" diaginertia="0.051 0.051 0.029"/>
         <!-- J1: 150 deg/s, torque limit 80 N m (estimate) -->
-        <joint name="J1" axis="0 0 1" range="-160 160" damping="7.6" armature="0.2"/>
+        <joint name="J1" axis="0 0 1" range="-160 160" damping="12.2" armature="0.2"/>
         <geom name="link1_turret" type="cylinder" fromto="0 0 0.2 0 0 0.29" size="0.08"/>
         <geom name="link1_shoulder" type="box" pos="0.05 0 0.35" size="0.08 0.06 0.07"/>
         <geom name="link1_j2_hub" type="cylinder" fromto="0.1 -0.075 0.35 0.1 0.075 0.35" size="0.065"/>
@@ -55,7 +57,7 @@
         <body name="link2" pos="0.1 0 0.35">
           <!-- 6 kg estimate: upper arm, rod r 50 mm, 300 mm -->
           <inertial pos="0 0 0.125" mass="6" diaginertia="0.049 0.049 0.0075"/>
-          <joint name="J2" axis="0 1 0" range="-45 135" damping="11.5" armature="0.2"/>
+          <joint name="J2" axis="0 1 0" range="-45 135" damping="18.3" armature="0.2"/>
           <geom name="link2_arm" fromto="0 0 0.03 0 0 0.22" size="0.045"/>
           <geom name="link2_elbow_hub" type="cylinder" fromto="0 -0.06 0.25 0 0.06 0.25" size="0.05"/>
 
@@ -63,28 +65,28 @@
           <body name="link3" pos="0 0 0.25" euler="0 90 0">
             <!-- 5 kg estimate: elbow housing with J3, J4 motors; box 200 x 120 x 200 mm -->
             <inertial pos="-0.09 0 0.06" mass="5" diaginertia="0.023 0.033 0.023"/>
-            <joint name="J3" axis="0 1 0" range="50 170" ref="90" damping="6.4" armature="0.2"/>
+            <joint name="J3" axis="0 1 0" range="50 170" ref="90" damping="10.2" armature="0.2"/>
             <geom name="link3_elbow" fromto="0 0 0 -0.13 0 0" size="0.045"/>
             <geom name="link3_forearm" fromto="-0.13 0 0 -0.13 0 0.14" size="0.045"/>
 
             <body name="link4" pos="-0.13 0 0.25">
               <!-- 2.5 kg estimate: forearm tube and wrist fork; cylinder r 45 mm, h 140 mm -->
               <inertial pos="0 0 -0.07" mass="2.5" diaginertia="0.0054 0.0054 0.0025"/>
-              <joint name="J4" axis="0 0 1" range="-160 160" damping="1.2" armature="0.03"/>
+              <joint name="J4" axis="0 0 1" range="-160 160" damping="1.9" armature="0.03"/>
               <geom name="link4_forearm" type="cylinder" fromto="0 0 -0.11 0 0 -0.035" size="0.042"/>
               <geom name="link4_fork" type="box" pos="0 0 -0.01" size="0.025 0.045 0.03"/>
 
               <body name="link5" euler="0 90 0">
                 <!-- 1 kg estimate: wrist; cylinder r 30 mm, h 80 mm -->
                 <inertial pos="0 0 0.02" mass="1" diaginertia="0.00076 0.00076 0.00045"/>
-                <joint name="J5" axis="0 1 0" range="-120 120" ref="90" damping="1.6" armature="0.03"/>
+                <joint name="J5" axis="0 1 0" range="-120 120" ref="90" damping="2.5" armature="0.03"/>
                 <geom name="link5_hub" type="cylinder" fromto="0 -0.03 0 0 0.03 0" size="0.032"/>
                 <geom name="link5_wrist" fromto="0 0 0 0 0 0.055" size="0.03"/>
 
                 <body name="link6" pos="0 0 0.072">
                   <!-- 0.35 kg estimate: flange 0.1 kg + gripper palm 0.25 kg; box 40 x 70 x 40 mm -->
                   <inertial pos="0 0 0.02" mass="0.35" diaginertia="0.00019 0.000093 0.00019"/>
-                  <joint name="J6" axis="0 0 1" range="-200 200" damping="0.43" armature="0.03"/>
+                  <joint name="J6" axis="0 0 1" range="-200 200" damping="0.7" armature="0.03"/>
                   <geom name="link6_flange" type="cylinder" fromto="0 0 -0.01 0 0 0" size="0.02"/>
                   <geom name="gripper_palm" type="box" pos="0 0 0.02" size="0.02 0.035 0.02"/>
                   <site name="flange" pos="0 0 0" size="0.005" rgba="1 0 0 1"/>
@@ -114,13 +116,24 @@
   </worldbody>
 
   <contact>
+    <!-- base is welded to the world, so MuJoCo's parent filter does not cover base-link1 -->
+    <exclude body1="base" body2="link1"/>
     <exclude body1="finger_left" body2="finger_right"/>
   </contact>
 
   <equality>
     <!-- the right finger mirrors the left one -->
-    <joint name="finger_coupling" joint1="finger_right" joint2="finger_left" polycoef="0 1 0 0 0"/>
+    <joint name="finger_coupling" joint1="finger_right" joint2="finger_left" polycoef="0 1 0 0 0"
+           solref="0.002 1" solimp="0.99 0.999 0.0005"/>
   </equality>
+
+  <tendon>
+    <!-- mean finger position (m): the gripper servo pushes both fingers with half its force each -->
+    <fixed name="gripper">
+      <joint joint="finger_left" coef="0.5"/>
+      <joint joint="finger_right" coef="0.5"/>
+    </fixed>
+  </tendon>
 
   <!-- position servos; ctrl in rad (m for the gripper), forcerange = estimated torque limits (N m) -->
   <actuator>
@@ -130,8 +143,8 @@
     <position name="J4" joint="J4" kp="10000" ctrlrange="-2.7925268 2.7925268" forcerange="-20 20"/>
     <position name="J5" joint="J5" kp="10000" ctrlrange="-2.0943951 2.0943951" forcerange="-20 20"/>
     <position name="J6" joint="J6" kp="2000" ctrlrange="-3.4906585 3.4906585" forcerange="-10 10"/>
-    <!-- gripper: 3000 N/m, at most 30 N on the left finger (15 N per pad), estimate -->
-    <position name="gripper" joint="finger_left" kp="3000" ctrlrange="0 0.02" forcerange="-30 30"/>
+    <!-- gripper: 3000 N/m, at most 8 N, half of it on each finger (a light hand for glass tubes), estimate -->
+    <position name="gripper" tendon="gripper" kp="3000" ctrlrange="0 0.02" forcerange="-8 8"/>
   </actuator>
 
   <keyframe>

@@ -19,21 +19,23 @@
 -->
 <mujoco model="ur5">
   <compiler angle="degree" autolimits="true"/>
-  <option timestep="0.001"/>
+  <!-- elliptic friction cones with impratio 10: without them a squeezed light object creeps out
+       of the pads at mm/s (MuJoCo's soft friction); scenarios may override the time step -->
+  <option timestep="0.001" cone="elliptic" impratio="10"/>
 
   <default>
     <default class="ur5">
       <geom type="cylinder" rgba="0.70 0.72 0.75 1" condim="3" friction="0.8 0.005 0.0001"/>
       <joint type="hinge" axis="0 0 1" limited="true" range="-360 360"/>
       <default class="ur5_size3">
-        <joint damping="12" armature="0.5"/>
+        <joint damping="19" armature="0.5"/>
       </default>
       <default class="ur5_size1">
-        <joint damping="2.2" armature="0.1"/>
+        <joint damping="3.6" armature="0.1"/>
       </default>
       <default class="ur5_pad">
         <geom type="box" rgba="0.15 0.15 0.15 1" condim="4" friction="1.5 0.02 0.001"
-              solimp="0.95 0.99 0.001" solref="0.004 1"/>
+              solimp="0.99 0.9999 0.0005" solref="0.002 1"/>
       </default>
       <default class="ur5_finger">
         <geom type="box" rgba="0.25 0.25 0.28 1"/>
@@ -46,13 +48,13 @@
     <body name="base" childclass="ur5">
       <!-- 4 kg estimate -->
       <inertial pos="0 0 0.025" mass="4" diaginertia="0.0072 0.0072 0.0113"/>
-      <geom name="base_plate" fromto="0 0 0 0 0 0.045" size="0.075"/>
+      <geom name="base_plate" fromto="0 0 0 0 0 0.025" size="0.075"/>
 
       <body name="link1">
         <!-- 3.7 kg at UR's c1 = (0, -25.61, 1.93) mm in DH frame 1 -->
         <inertial pos="0 -0.00193 0.063549" mass="3.7" diaginertia="0.0103 0.0103 0.0067"/>
         <joint name="shoulder_pan" class="ur5_size3"/>
-        <geom name="link1_column" fromto="0 0 0.045 0 0 0.135" size="0.06"/>
+        <geom name="link1_column" fromto="0 0 0.025 0 0 0.135" size="0.06"/>
         <geom name="link1_shoulder" fromto="0 0 0.089159 0 -0.07 0.089159" size="0.06"/>
 
         <body name="link2" pos="0 0 0.089159" quat="0.5 0.5 0.5 -0.5">
@@ -119,24 +121,35 @@
   </worldbody>
 
   <contact>
+    <!-- base is welded to the world, so MuJoCo's parent filter does not cover base-link1 -->
+    <exclude body1="base" body2="link1"/>
     <exclude body1="finger_left" body2="finger_right"/>
   </contact>
 
   <equality>
     <!-- the right finger mirrors the left one -->
-    <joint name="finger_coupling" joint1="finger_right" joint2="finger_left" polycoef="0 1 0 0 0"/>
+    <joint name="finger_coupling" joint1="finger_right" joint2="finger_left" polycoef="0 1 0 0 0"
+           solref="0.002 1" solimp="0.99 0.999 0.0005"/>
   </equality>
+
+  <tendon>
+    <!-- mean finger position (m): the gripper servo pushes both fingers with half its force each -->
+    <fixed name="gripper">
+      <joint joint="finger_left" coef="0.5"/>
+      <joint joint="finger_right" coef="0.5"/>
+    </fixed>
+  </tendon>
 
   <!-- position servos; ctrl in rad (m for the gripper), forcerange = UR5 joint torque limits (N m) -->
   <actuator>
     <position name="shoulder_pan" joint="shoulder_pan" kp="200000" ctrlrange="-6.2831853 6.2831853" forcerange="-150 150"/>
     <position name="shoulder_lift" joint="shoulder_lift" kp="200000" ctrlrange="-6.2831853 6.2831853" forcerange="-150 150"/>
-    <position name="elbow" joint="elbow" kp="100000" ctrlrange="-6.2831853 6.2831853" forcerange="-150 150"/>
+    <position name="elbow" joint="elbow" kp="200000" ctrlrange="-6.2831853 6.2831853" forcerange="-150 150"/>
     <position name="wrist_1" joint="wrist_1" kp="10000" ctrlrange="-6.2831853 6.2831853" forcerange="-28 28"/>
     <position name="wrist_2" joint="wrist_2" kp="10000" ctrlrange="-6.2831853 6.2831853" forcerange="-28 28"/>
     <position name="wrist_3" joint="wrist_3" kp="10000" ctrlrange="-6.2831853 6.2831853" forcerange="-28 28"/>
-    <!-- gripper: 2000 N/m, at most 100 N on the left finger (50 N per pad), estimate -->
-    <position name="gripper" joint="finger_left" kp="2000" ctrlrange="0 0.0425" forcerange="-100 100"/>
+    <!-- gripper: 2000 N/m, at most 100 N, half of it on each finger, estimate -->
+    <position name="gripper" tendon="gripper" kp="2000" ctrlrange="0 0.0425" forcerange="-100 100"/>
   </actuator>
 
   <keyframe>

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "model_test_util.h"
 #include "twin/mujoco_model.h"
@@ -25,6 +26,8 @@ struct GraspCase {
 };
 
 class Gripper : public ::testing::TestWithParam<GraspCase> {};
+
+void PrintTo(const GraspCase& c, std::ostream* os) { *os << c.robot; }
 
 // the inline scene: the robot file unchanged plus a free object at the home tcp, aligned with it
 std::string SceneXml(const GraspCase& c, const Vec3& p, const Quat& q, const std::string& robot_file) {
@@ -118,8 +121,10 @@ TEST_P(Gripper, ClosesHoldsAndCarries) {
 INSTANTIATE_TEST_SUITE_P(
     Robots, Gripper,
     ::testing::Values(
-        // seed 001: tube of 15.7 mm diameter (glass with liquid, ~30 g), axis along the approach
-        GraspCase{"rv2a", "type=\"cylinder\" size=\"0.00785 0.035\"", 0.00785, 0.03},
+        // seed 001: tube of 15.7 mm diameter (glass with liquid, ~30 g), 70 mm long with round
+        // ends, axis along the approach; a capsule, because MuJoCo 2.2 collides a cylinder with a
+        // box through one MPR point, and a squeezed cylinder then creeps out at mm/s
+        GraspCase{"rv2a", "type=\"capsule\" size=\"0.00785 0.027\"", 0.00785, 0.03},
         // seed 003: 5 cm cube (wood, ~100 g)
         GraspCase{"ur5", "type=\"box\" size=\"0.025 0.025 0.025\"", 0.025, 0.1},
         // seed 002: a ball of about 7 cm (~100 g)

@@ -111,7 +111,8 @@ TEST(KinematicChain, Kr6SignConventions) {
   const PoeChain chain = Kr6Chain();
   // A2 = -90 deg lifts the arm vertical: the upper arm then points up
   const Vec3 p = chain.Fk(Deg({0, -90, 0, 0, 0, 0})).translation();
-  EXPECT_LT((p - Vec3(0.025 + 0.035, 0, 0.400 + 0.955)).norm(), kExactPosition_m);
+  // and the 35 mm offset of A4 above A3 then points back (-x)
+  EXPECT_LT((p - Vec3(0.025 - 0.035, 0, 0.400 + 0.455 + 0.500)).norm(), kExactPosition_m);
   // A1 = +90 deg turns the arm to -y (A1 turns about -z)
   const Vec3 p1 = chain.Fk(Deg({90, 0, 0, 0, 0, 0})).translation();
   EXPECT_LT((p1 - Vec3(0, -0.980, 0.435)).norm(), kExactPosition_m);

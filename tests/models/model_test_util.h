@@ -3,6 +3,7 @@
 // teletwin's metadata and frames out of a compiled MuJoCo model.
 
 #include <memory>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct RobotSpec {
   std::vector<double> max_speed_deg_s;
   std::vector<double> home_deg;        // the home pose this project chose
 };
+
+// gtest prints a robot by its id
+inline void PrintTo(const RobotSpec& spec, std::ostream* os) { *os << spec.id; }
 
 // the three arms with their tables (seed 000 Table 3.4, UR5 and KR 6 R900 sixx data sheets)
 std::vector<RobotSpec> AllRobots();

@@ -25,6 +25,13 @@ constexpr int kRandomConfigurations = 200;
 constexpr double kMetadata = 1e-6;
 // ctrlrange is written in rad with 7-8 digits
 constexpr double kCtrlRange_rad = 1e-6;
+// rated-speed profile: damping uses at most ~40 % of the torque limit at rated speed, so the
+// servo gets there; lag = damping * v / kp plus the ring at the acceleration switches
+constexpr double kRatedSpeedFraction = 0.95;
+constexpr double kTrackingLag_deg = 1.0;
+constexpr double kSettle_s = 1.0;
+// after 1 s the ring (damping ratio >= 0.01 at >= 200 rad/s) has decayed below this
+constexpr double kSettled_deg = 0.01;
 
 class RobotModel : public ::testing::TestWithParam<RobotSpec> {
  protected:
@@ -89,7 +96,9 @@ TEST_P(RobotModel, NamesAndStructure) {
                 (body.size() == 5 && body.rfind("link", 0) == 0))
         << "geom on body " << body;
     const char* gname = mj_id2name(m, mjOBJ_GEOM, g);
-    if (gname && std::string(gname).find("_pad") != std::string::npos) EXPECT_GE(m->geom_condim[g], 4);
+    if (gname && std::string(gname).find("_pad") != std::string::npos) {
+      EXPECT_GE(m->geom_condim[g], 4);
+    }
   }
 }
 
@@ -133,6 +142,8 @@ TEST_P(RobotModel, FlangeMatchesReferenceChain) {
   }
   EXPECT_LT(worst_p, kFkPosition_m);
   EXPECT_LT(worst_axis, kFkAxis_deg);
+  RecordProperty("fk_worst_position_um", std::to_string(worst_p * 1e6));
+  RecordProperty("fk_worst_axis_deg", std::to_string(worst_axis));
 }
 
 TEST_P(RobotModel, ZeroConfigurationMatchesReferenceChain) {
@@ -199,23 +210,76 @@ TEST_P(RobotModel, ServosHoldHomeAtTenthMillisecond) {
   const double worst = HoldHome(m_.get(), 0.0001, 0.5, &warnings, &contacts);
   EXPECT_LT(worst, kHoldPosition_m);
   EXPECT_EQ(warnings, 0) << LastMujocoWarning();
+  RecordProperty("hold_error_um", std::to_string(worst * 1e6));
 }
 
-TEST_P(RobotModel, ServoTracksAStepWithinTorqueLimits) {
-  // a 5 deg step on every arm joint from home settles within 0.5 s without warnings
-  const RobotSpec& spec = GetParam();
-  mj_resetDataKeyframe(m_.get(), d_.get(), test::IdOrThrow(m_.get(), mjOBJ_KEY, "home"));
-  const std::vector<int> adr = test::ArmQposAddresses(m_.get(), spec);
-  VecX target(6);
-  for (int i = 0; i < 6; ++i) {
-    const int act = test::IdOrThrow(m_.get(), mjOBJ_ACTUATOR, spec.joints[i]);
-    target[i] = d_->ctrl[act] + DegToRad(5.0);
-    d_->ctrl[act] = target[i];
+TEST_P(RobotModel, SceneLoadsAndHoldsHomeOnTheFloor) {
+  // the scene includes the robot file unchanged: same joints, same home, nothing touching
+  ModelPtr m = LoadModel("models/scenes/" + GetParam().id + "_scene.xml");
+  DataPtr d = MakeData(m.get());
+  EXPECT_EQ(m->nq, m_->nq);
+  EXPECT_EQ(m->nu, m_->nu);
+  test::IdOrThrow(m.get(), mjOBJ_GEOM, "floor");
+  mj_resetDataKeyframe(m.get(), d.get(), test::IdOrThrow(m.get(), mjOBJ_KEY, "home"));
+  int contacts = 0;
+  for (int k = 0; k < 500; ++k) {
+    mj_step(m.get(), d.get());
+    contacts = std::max(contacts, d->ncon);
   }
-  for (int k = 0; k < 1000; ++k) mj_step(m_.get(), d_.get());
-  for (int i = 0; i < 6; ++i)
-    EXPECT_NEAR(RadToDeg(d_->qpos[adr[i]]), RadToDeg(target[i]), 0.05) << spec.joints[i];
-  EXPECT_EQ(test::WarningCount(d_.get()), 0) << LastMujocoWarning();
+  EXPECT_EQ(contacts, 0);
+  EXPECT_EQ(test::WarningCount(d.get()), 0) << LastMujocoWarning();
+}
+
+// a trapezoidal reference at the rated speed and the metadata's acceleration, one joint at a time
+// (the twin controller's job); the servo must reach rated speed within its torque limit, follow
+// closely, and settle
+TEST_P(RobotModel, ServoFollowsRatedSpeedProfile) {
+  const RobotSpec& spec = GetParam();
+  // servo dynamics only: long moves of one joint may fold the arm onto itself
+  m_->opt.disableflags |= mjDSBL_CONTACT;
+  const mjModel* m = m_.get();
+  mjData* d = d_.get();
+  const std::vector<double> accel = test::CustomNumeric(m, "teletwin_max_accel_deg_s2");
+  const std::vector<int> adr = test::ArmQposAddresses(m, spec);
+  const int key = test::IdOrThrow(m, mjOBJ_KEY, "home");
+  const double dt = m->opt.timestep;
+  for (int i = 0; i < 6; ++i) {
+    mj_resetDataKeyframe(m, d, key);
+    const int act = test::IdOrThrow(m, mjOBJ_ACTUATOR, spec.joints[i]);
+    const int dof = m->jnt_dofadr[test::IdOrThrow(m, mjOBJ_JOINT, spec.joints[i])];
+    const double v = DegToRad(spec.max_speed_deg_s[i]), a = DegToRad(accel[i]);
+    // a move long enough to cruise at rated speed, towards the farther limit
+    const double home = d->qpos[adr[i]];
+    const double up = DegToRad(spec.upper_deg[i]) - home, down = home - DegToRad(spec.lower_deg[i]);
+    const double dir = up > down ? 1.0 : -1.0;
+    const double dist = std::min(std::max(up, down) - DegToRad(5), std::max(DegToRad(50), 3 * v * v / a));
+    ASSERT_GT(dist, v * v / a) << spec.joints[i] << ": no room to reach rated speed";
+    const double t_acc = v / a, t_cruise = (dist - v * v / a) / v, t_move = 2 * t_acc + t_cruise;
+    auto reference = [&](double t) {
+      if (t <= 0) return 0.0;
+      if (t < t_acc) return 0.5 * a * t * t;
+      if (t < t_acc + t_cruise) return 0.5 * a * t_acc * t_acc + v * (t - t_acc);
+      if (t < t_move) return dist - 0.5 * a * (t_move - t) * (t_move - t);
+      return dist;
+    };
+    double peak_speed = 0, worst_lag = 0;
+    const int steps = static_cast<int>((t_move + kSettle_s) / dt);
+    for (int k = 1; k <= steps; ++k) {
+      const double r = home + dir * reference(k * dt);
+      d->ctrl[act] = r;
+      mj_step(m, d);
+      peak_speed = std::max(peak_speed, std::abs(d->qvel[dof]));
+      worst_lag = std::max(worst_lag, std::abs(d->qpos[adr[i]] - r));
+    }
+    EXPECT_GT(peak_speed, kRatedSpeedFraction * v) << spec.joints[i];
+    EXPECT_LT(RadToDeg(worst_lag), kTrackingLag_deg) << spec.joints[i];
+    // settled: at rest where the servo balances gravity, kp (ctrl - q) = bias
+    const double kp = m->actuator_gainprm[act * mjNGAIN];
+    const double q_rest = d->ctrl[act] - d->qfrc_bias[dof] / kp;
+    EXPECT_NEAR(d->ctrl[act], home + dir * dist, 1e-12);
+    EXPECT_NEAR(RadToDeg(d->qpos[adr[i]]), RadToDeg(q_rest), kSettled_deg) << spec.joints[i];
+    EXPECT_EQ(test::WarningCount(d), 0) << spec.joints[i] << ": " << LastMujocoWarning();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, RobotModel, ::testing::ValuesIn(test::AllRobots()),
