@@ -139,6 +139,11 @@
   </tendon>
 
   <!-- position servos; ctrl in rad (m for the gripper), forcerange = estimated torque limits (N m) -->
+  <!-- kp: gravity sag at home below 0.25 mm at the flange. Joint damping (implicit in MuJoCo's
+       Euler integrator) = 0.4 x torque limit / rated speed, so that a servo still reaches rated
+       speed inside its forcerange; MuJoCo 2.2's <position> has no kv, so this leaves the servos
+       lightly damped (ratio 0.01..0.06): command speed- and acceleration-limited references.
+       Armature = reflected rotor inertia (estimate) keeps omega*dt below 0.6 at 1 ms. -->
   <actuator>
     <position name="A1" joint="A1" kp="200000" ctrlrange="-2.9670597 2.9670597" forcerange="-200 200"/>
     <position name="A2" joint="A2" kp="200000" ctrlrange="-3.3161256 0.7853982" forcerange="-300 300"/>

@@ -48,8 +48,7 @@
       <body name="link1">
         <!-- 9 kg estimate: turret with J2 motor; cylinder r 80 mm, h 220 mm -->
         <inertial pos="0.03 0 0.3" mass="9" diaginertia="0.051 0.051 0.029"/>
-        <!-- J1: 150 deg/s, torque limit 80 N m (estimate) -->
-        <joint name="J1" axis="0 0 1" range="-160 160" damping="12.2" armature="0.2"/>
+                <joint name="J1" axis="0 0 1" range="-160 160" damping="12.2" armature="0.2"/>
         <geom name="link1_turret" type="cylinder" fromto="0 0 0.2 0 0 0.29" size="0.08"/>
         <geom name="link1_shoulder" type="box" pos="0.05 0 0.35" size="0.08 0.06 0.07"/>
         <geom name="link1_j2_hub" type="cylinder" fromto="0.1 -0.075 0.35 0.1 0.075 0.35" size="0.065"/>
@@ -136,6 +135,11 @@
   </tendon>
 
   <!-- position servos; ctrl in rad (m for the gripper), forcerange = estimated torque limits (N m) -->
+  <!-- kp: gravity sag at home below 0.25 mm at the flange. Joint damping (implicit in MuJoCo's
+       Euler integrator) = 0.4 x torque limit / rated speed, so that a servo still reaches rated
+       speed inside its forcerange; MuJoCo 2.2's <position> has no kv, so this leaves the servos
+       lightly damped (ratio 0.01..0.06): command speed- and acceleration-limited references.
+       Armature = reflected rotor inertia (estimate) keeps omega*dt below 0.6 at 1 ms. -->
   <actuator>
     <position name="J1" joint="J1" kp="100000" ctrlrange="-2.7925268 2.7925268" forcerange="-80 80"/>
     <position name="J2" joint="J2" kp="100000" ctrlrange="-0.7853982 2.3561945" forcerange="-120 120"/>

@@ -141,6 +141,11 @@
   </tendon>
 
   <!-- position servos; ctrl in rad (m for the gripper), forcerange = UR5 joint torque limits (N m) -->
+  <!-- kp: gravity sag at home below 0.25 mm at the flange. Joint damping (implicit in MuJoCo's
+       Euler integrator) = 0.4 x torque limit / rated speed, so that a servo still reaches rated
+       speed inside its forcerange; MuJoCo 2.2's <position> has no kv, so this leaves the servos
+       lightly damped (ratio 0.01..0.06): command speed- and acceleration-limited references.
+       Armature = reflected rotor inertia (estimate) keeps omega*dt below 0.6 at 1 ms. -->
   <actuator>
     <position name="shoulder_pan" joint="shoulder_pan" kp="200000" ctrlrange="-6.2831853 6.2831853" forcerange="-150 150"/>
     <position name="shoulder_lift" joint="shoulder_lift" kp="200000" ctrlrange="-6.2831853 6.2831853" forcerange="-150 150"/>

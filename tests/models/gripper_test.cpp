@@ -119,7 +119,7 @@ TEST_P(Gripper, ClosesHoldsAndCarries) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Robots, Gripper,
+    models, Gripper,
     ::testing::Values(
         // seed 001: tube of 15.7 mm diameter (glass with liquid, ~30 g), 70 mm long with round
         // ends, axis along the approach; a capsule, because MuJoCo 2.2 collides a cylinder with a

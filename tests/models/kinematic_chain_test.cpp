@@ -1,5 +1,6 @@
 // Reference chains: the analytic poses of the makers' figures, and the Jacobian against finite
-// differences of Fk.
+// differences of Fk. Suites are named models_* (parameterised ones instantiated as models/...) so
+// that `ctest -R models` selects this folder's tests.
 
 #include <gtest/gtest.h>
 
@@ -35,13 +36,13 @@ Vec3 Rv2aWristCentre(const PoeChain& chain, const VecX& q) {
   return X.translation() - 0.072 * X.linear().col(2);
 }
 
-TEST(KinematicChain, Rv2aZeroPoseIsTheFlangeFigure) {
+TEST(models_KinematicChain, Rv2aZeroPoseIsTheFlangeFigure) {
   const Pose X = Rv2aChain().Fk(VecX::Zero(6));
   EXPECT_LT((X.translation() - Vec3(-0.030, 0, 0.922)).norm(), kExactPosition_m);
   EXPECT_LT((X.linear() - Mat3::Identity()).norm(), kExactRotation);
 }
 
-TEST(KinematicChain, Rv2aWristCentreAtJ3Ninety) {
+TEST(models_KinematicChain, Rv2aWristCentreAtJ3Ninety) {
   // J2 = 0, J3 = 90 deg: the wrist centre sits at (350, 0, 730) mm
   const PoeChain chain = Rv2aChain();
   for (double j456 : {0.0, 30.0, -75.0}) {
@@ -50,7 +51,7 @@ TEST(KinematicChain, Rv2aWristCentreAtJ3Ninety) {
   }
 }
 
-TEST(KinematicChain, Rv2aReachIsTable34) {
+TEST(models_KinematicChain, Rv2aReachIsTable34) {
   // analytic: the wrist centre's distance from J2 (in the arm plane) is |u + R(J3) v| with
   // u = 250 mm (upper arm) and v = (-130, 250) mm; it is largest at the smallest J3 = 50 deg, and
   // J2 can always turn that vector horizontal within -45..+135 deg
@@ -79,7 +80,7 @@ TEST(KinematicChain, Rv2aReachIsTable34) {
   EXPECT_NEAR(best, 0.621, 0.001);  // seed 000 Table 3.4: maximum reach radius 621 mm
 }
 
-TEST(KinematicChain, Ur5ZeroPoseMatchesDhProduct) {
+TEST(models_KinematicChain, Ur5ZeroPoseMatchesDhProduct) {
   // all zero: a hand computation of the DH product (mm): the arm stretched along -x
   const Pose X = Ur5Chain().Fk(VecX::Zero(6));
   const Vec3 p_expected(-0.425 - 0.39225, -0.10915 - 0.0823, 0.089159 - 0.09465);
@@ -91,7 +92,7 @@ TEST(KinematicChain, Ur5ZeroPoseMatchesDhProduct) {
   EXPECT_LT((X.linear() - R_expected).norm(), kExactRotation);
 }
 
-TEST(KinematicChain, Ur5HomePointsTheToolDown) {
+TEST(models_KinematicChain, Ur5HomePointsTheToolDown) {
   const Pose X = Ur5Chain().Fk(Deg({0, -90, 90, -90, -90, 0}));
   EXPECT_LT((X.linear().col(2) - Vec3(0, 0, -1)).norm(), kExactRotation);
   // upper arm up (425), forearm back along -x (392.25), wrist 2 offset along -x (94.65), wrist 1
@@ -100,14 +101,14 @@ TEST(KinematicChain, Ur5HomePointsTheToolDown) {
   EXPECT_LT((X.translation() - p_expected).norm(), kExactPosition_m);
 }
 
-TEST(KinematicChain, Kr6ZeroPoseIsTheFlangeFigure) {
+TEST(models_KinematicChain, Kr6ZeroPoseIsTheFlangeFigure) {
   const Pose X = Kr6Chain().Fk(VecX::Zero(6));
   EXPECT_LT((X.translation() - Vec3(0.980, 0, 0.435)).norm(), kExactPosition_m);
   EXPECT_LT((X.linear().col(2) - Vec3::UnitX()).norm(), kExactRotation);   // z out of the flange
   EXPECT_LT((X.linear().col(0) + Vec3::UnitZ()).norm(), kExactRotation);   // x = -z_base
 }
 
-TEST(KinematicChain, Kr6SignConventions) {
+TEST(models_KinematicChain, Kr6SignConventions) {
   const PoeChain chain = Kr6Chain();
   // A2 = -90 deg lifts the arm vertical: the upper arm then points up
   const Vec3 p = chain.Fk(Deg({0, -90, 0, 0, 0, 0})).translation();
@@ -118,7 +119,7 @@ TEST(KinematicChain, Kr6SignConventions) {
   EXPECT_LT((p1 - Vec3(0, -0.980, 0.435)).norm(), kExactPosition_m);
 }
 
-TEST(KinematicChain, WrongSizeThrowsWithSizes) {
+TEST(models_KinematicChain, WrongSizeThrowsWithSizes) {
   try {
     Rv2aChain().Fk(VecX::Zero(5));
     FAIL() << "no exception";
@@ -129,7 +130,7 @@ TEST(KinematicChain, WrongSizeThrowsWithSizes) {
   EXPECT_THROW(PoeChain({{Vec3(0, 0, 2), Vec3::Zero()}}, Pose::Identity()), std::invalid_argument);
 }
 
-TEST(KinematicChain, PoeAndDhAgreeOnTheUr5) {
+TEST(models_KinematicChain, PoeAndDhAgreeOnTheUr5) {
   // the UR5's DH rows rewritten as zero-configuration screw axes must give the same Fk
   const DhChain dh = Ur5Chain();
   std::vector<RevoluteAxis> axes;
@@ -155,7 +156,7 @@ TEST(KinematicChain, PoeAndDhAgreeOnTheUr5) {
 
 // the Jacobian against central differences of Fk: linear part from the flange origin, angular
 // part from the rotation increment R(q + h e_i) R(q - h e_i)^T
-TEST(KinematicChain, JacobianMatchesFiniteDifferences) {
+TEST(models_KinematicChain, JacobianMatchesFiniteDifferences) {
   for (const auto& spec : test::AllRobots()) {
     const auto chain = test::ChainFor(spec.id);
     Rng rng(7, "jacobian_" + spec.id);

@@ -282,11 +282,11 @@ TEST_P(RobotModel, ServoFollowsRatedSpeedProfile) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, RobotModel, ::testing::ValuesIn(test::AllRobots()),
+INSTANTIATE_TEST_SUITE_P(models, RobotModel, ::testing::ValuesIn(test::AllRobots()),
                          [](const auto& info) { return info.param.id; });
 
 // the RV-2A's figures checked on the MJCF itself: wrist centre (body link5) and reach
-TEST(Rv2aModel, WristCentreAndReach) {
+TEST(models_Rv2aModel, WristCentreAndReach) {
   ModelPtr m = LoadModel(test::RobotPath("rv2a"));
   DataPtr d = MakeData(m.get());
   const RobotSpec spec = test::AllRobots()[0];
