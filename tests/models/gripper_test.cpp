@@ -118,6 +118,28 @@ TEST_P(Gripper, ClosesHoldsAndCarries) {
   RecordProperty("worst_mm", std::to_string(worst * 1e3));
 }
 
+TEST_P(Gripper, OpensToItsStrokeAndCloses) {
+  // from home (closed) the servo opens both fingers to teletwin_gripper_open_m and closes again
+  ModelPtr m = LoadModel(test::RobotPath(GetParam().robot));
+  DataPtr d = MakeData(m.get());
+  mj_resetDataKeyframe(m.get(), d.get(), test::IdOrThrow(m.get(), mjOBJ_KEY, "home"));
+  const double open = test::CustomNumeric(m.get(), "teletwin_gripper_open_m").at(0);
+  EXPECT_GT(open, GetParam().half_width_m + 5e-3) << "stroke leaves room around the object";
+  const int gripper = test::IdOrThrow(m.get(), mjOBJ_ACTUATOR, "gripper");
+  const int fl = m->jnt_qposadr[test::IdOrThrow(m.get(), mjOBJ_JOINT, "finger_left")];
+  const int fr = m->jnt_qposadr[test::IdOrThrow(m.get(), mjOBJ_JOINT, "finger_right")];
+  d->ctrl[gripper] = open;
+  for (int k = 0; k < 500; ++k) mj_step(m.get(), d.get());
+  // the joint limit stops the fingers at the stroke; the servo is still pushing against it
+  EXPECT_NEAR(d->qpos[fl], open, 0.5e-3);
+  EXPECT_NEAR(d->qpos[fr], open, 0.5e-3);
+  d->ctrl[gripper] = 0.0;
+  for (int k = 0; k < 500; ++k) mj_step(m.get(), d.get());
+  EXPECT_NEAR(d->qpos[fl], 0.0, 0.5e-3);
+  EXPECT_NEAR(d->qpos[fr], 0.0, 0.5e-3);
+  EXPECT_EQ(test::WarningCount(d.get()), 0) << LastMujocoWarning();
+}
+
 INSTANTIATE_TEST_SUITE_P(
     models, Gripper,
     ::testing::Values(

@@ -178,7 +178,10 @@ TEST(models_KinematicChain, JacobianMatchesFiniteDifferences) {
         ASSERT_LT((J.col(i).tail<3>() - w).norm(), kFdTolerance) << spec.id << " joint " << i + 1;
       }
     }
-    EXPECT_EQ(chain->Jacobian(VecX::Zero(6)).cols(), 6);
+    // the allocating convenience form gives the same matrix
+    const VecX q0 = VecX::Constant(6, 0.3);
+    chain->JacobianInto(q0, J);
+    EXPECT_EQ((chain->Jacobian(q0) - J).norm(), 0.0);
   }
 }
 

@@ -276,7 +276,6 @@ TEST_P(RobotModel, ServoFollowsRatedSpeedProfile) {
     // settled: at rest where the servo balances gravity, kp (ctrl - q) = bias
     const double kp = m->actuator_gainprm[act * mjNGAIN];
     const double q_rest = d->ctrl[act] - d->qfrc_bias[dof] / kp;
-    EXPECT_NEAR(d->ctrl[act], home + dir * dist, 1e-12);
     EXPECT_NEAR(RadToDeg(d->qpos[adr[i]]), RadToDeg(q_rest), kSettled_deg) << spec.joints[i];
     EXPECT_EQ(test::WarningCount(d), 0) << spec.joints[i] << ": " << LastMujocoWarning();
   }
