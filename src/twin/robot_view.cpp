@@ -76,8 +76,11 @@ RobotView::RobotView(const mjModel* m) : m_(m) {
   if (gripper_actuator_ >= 0) {
     const auto open = CustomNumeric(m, "teletwin_gripper_open_m");
     info_.gripper_open_m = open.empty() ? m->actuator_ctrlrange[2 * gripper_actuator_ + 1] : open[0];
+    // the gripper drives a finger joint, or a tendon averaging the fingers
     if (m->actuator_trntype[gripper_actuator_] == mjTRN_JOINT)
       gripper_qpos_ = m->jnt_qposadr[m->actuator_trnid[2 * gripper_actuator_]];
+    else if (m->actuator_trntype[gripper_actuator_] == mjTRN_TENDON)
+      gripper_tendon_ = m->actuator_trnid[2 * gripper_actuator_];
   }
   flange_site_ = mj_name2id(m, mjOBJ_SITE, "flange");
   if (flange_site_ < 0) throw std::runtime_error(model + " has no site named 'flange'");
@@ -114,7 +117,9 @@ void RobotView::WriteServoTargets(mjData* d, const VecX& q_rad) const {
 }
 
 double RobotView::GripperPosition(const mjData* d) const {
-  return gripper_qpos_ >= 0 ? d->qpos[gripper_qpos_] : 0.0;
+  if (gripper_qpos_ >= 0) return d->qpos[gripper_qpos_];
+  if (gripper_tendon_ >= 0) return d->ten_length[gripper_tendon_];
+  return 0.0;
 }
 
 void RobotView::WriteGripperTarget(mjData* d, double opening_m) const {

@@ -73,6 +73,7 @@ class RobotView {
   std::vector<int> joint_id_, qpos_adr_, dof_adr_, actuator_id_, bodies_;
   int gripper_actuator_ = -1;
   int gripper_qpos_ = -1;
+  int gripper_tendon_ = -1;
   int flange_site_ = -1, tcp_site_ = -1, base_body_ = -1;
   mutable std::vector<mjtNum> jac_scratch_;  // 3 x nv, sized at construction
 };
