@@ -10,6 +10,7 @@ void RegisterBuiltinExperiments() {
   done = true;
   // seed experiments are added here, one line each, e.g.
   //   RegisterExperiment(VmsPositioningExperiment());
+  ExperimentInfo VmsPositioningExperiment(); RegisterExperiment(VmsPositioningExperiment());  // scenario/vms_experiment.cpp
 }
 
 }  // namespace teletwin

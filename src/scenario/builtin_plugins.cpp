@@ -134,6 +134,7 @@ void RegisterBuiltins(Registry& registry) {
   registry.AddPlugin("joint_waypoints", MakeJointWaypoints);
   registry.AddOperator("scripted", MakeScriptedOperator);
   registry.AddOperator("replay", MakeReplayOperator);
+  void RegisterVms(Registry&); RegisterVms(registry);  // seed 000 (scenario/vms_factories.cpp)
 }
 
 }  // namespace teletwin

@@ -1,0 +1,21 @@
+# seed 000 section 4.2.2, case 1-3: VMS with virtual fixture, no virtual obstacles drawn (near site)
+name: vms_1-3
+description: "seed 000 positioning task, case 1-3: VMS with virtual fixture, no virtual obstacles drawn (near site)"
+robot: rv2a
+scene: models/scenes/rv2a_positioning.xml
+seed: 1
+duration_s: 60
+link:
+  delay_s: 0         # near site
+  timeout_s: 0.5     # the robot stops if the commander falls silent
+operator:
+  model: vms_human
+  subjects: config/subjects_seed000.yaml
+  subject: 0
+  subject_seed: 1
+  obstacles_drawn: false
+plugins:
+  - type: vms
+    fixture: sphere
+  - type: vms_task_monitor
+    name: task

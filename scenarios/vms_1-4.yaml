@@ -1,0 +1,22 @@
+# seed 000 section 4.2.2, case 1-4: VMS without virtual fixture, no virtual obstacles drawn (near site)
+name: vms_1-4
+description: "seed 000 positioning task, case 1-4: VMS without virtual fixture, no virtual obstacles drawn (near site)"
+robot: rv2a
+scene: models/scenes/rv2a_positioning.xml
+seed: 1
+duration_s: 60
+default: true
+link:
+  delay_s: 0         # near site
+  timeout_s: 0.5     # the robot stops if the commander falls silent
+operator:
+  model: vms_human
+  subjects: config/subjects_seed000.yaml
+  subject: 0
+  subject_seed: 1
+  obstacles_drawn: false
+plugins:
+  - type: vms
+    fixture: off
+  - type: vms_task_monitor
+    name: task

@@ -1,0 +1,19 @@
+# seed 000 section 4.2.2, case 1-6: teach box (near site)
+name: vms_1-6
+description: "seed 000 positioning task, case 1-6: teach box (near site)"
+robot: rv2a
+scene: models/scenes/rv2a_positioning.xml
+seed: 1
+duration_s: 150
+link:
+  delay_s: 0         # near site
+  timeout_s: 0.5     # the robot stops if the commander falls silent
+plugins:
+  - type: vms_jog
+    name: jog
+    device: teach_box
+    subjects: config/subjects_seed000.yaml
+    subject: 0
+    subject_seed: 1
+  - type: vms_task_monitor
+    name: task

@@ -1,0 +1,23 @@
+# seed 000 section 4.2.2, case 2-2: VMS without virtual fixture (remote site)
+name: vms_2-2
+description: "seed 000 positioning task, case 2-2: VMS without virtual fixture (remote site)"
+robot: rv2a
+scene: models/scenes/rv2a_positioning.xml
+seed: 1
+duration_s: 60
+link:
+  delay_s: 0.15      # remote site over the internet (one way; section 3.4, an assumption)
+  jitter_s: 0.03
+  loss: 0.02
+  timeout_s: 0.5     # the robot stops if the commander falls silent
+operator:
+  model: vms_human
+  subjects: config/subjects_seed000.yaml
+  subject: 0
+  subject_seed: 1
+  obstacles_drawn: true
+plugins:
+  - type: vms
+    fixture: off
+  - type: vms_task_monitor
+    name: task

@@ -1,0 +1,21 @@
+# seed 000 section 4.2.2, case 2-3: keyboard (remote site)
+name: vms_2-3
+description: "seed 000 positioning task, case 2-3: keyboard (remote site)"
+robot: rv2a
+scene: models/scenes/rv2a_positioning.xml
+seed: 1
+duration_s: 120
+link:
+  delay_s: 0.15      # remote site over the internet (one way; section 3.4, an assumption)
+  jitter_s: 0.03
+  loss: 0.02
+  timeout_s: 0.5     # the robot stops if the commander falls silent
+plugins:
+  - type: vms_jog
+    name: jog
+    device: keyboard
+    subjects: config/subjects_seed000.yaml
+    subject: 0
+    subject_seed: 1
+  - type: vms_task_monitor
+    name: task
