@@ -11,7 +11,8 @@ JogOperator::JogOperator(JogDevice device, JogTask task, HumanParams params, uin
 void JogOperator::Plan(const Vec3& from) {
   Vec3 p = from;
   for (size_t i = 0; i < task_.targets_m.size(); ++i) {
-    const std::vector<Vec3> leg = TipPath(p, task_.targets_m[i], task_.obstacles, task_.clearance_m);
+    const std::vector<Vec3> leg =
+        JogPath(p, task_.targets_m[i], task_.obstacles, task_.clearance_m, device_ == JogDevice::kTeachBox);
     for (size_t k = 0; k < leg.size(); ++k) {
       path_.push_back(leg[k]);
       path_target_.push_back(k + 1 == leg.size() ? static_cast<int>(i) : -1);
@@ -27,6 +28,9 @@ void JogOperator::Update(double t, const Vec3& tcp_true) {
     next_s_ = t + p_.reaction_time_s;
   }
   if (done_) return;
+  const double seen_speed = last_seen_s_ >= 0 && t > last_seen_s_ ? (tcp_true - last_seen_).norm() / (t - last_seen_s_) : 0.0;
+  last_seen_ = tcp_true;
+  last_seen_s_ = t;
   const double s = p_.perception_noise_m;
   const Vec3 tcp = tcp_true + Vec3(rng_.Normal(0, s), rng_.Normal(0, s), rng_.Normal(0, s));
   const Vec3 w = path_[path_i_];
@@ -58,12 +62,19 @@ void JogOperator::Update(double t, const Vec3& tcp_true) {
     step_ = Step::kHolding;
     return;
   }
-  // look: which axes still need jogging
+  // look: judge only a robot that has come to rest (it still coasts, or the link delays it)
+  if (seen_speed > task_.still_speed_m_s) {
+    next_s_ = t + 0.1;
+    return;
+  }
+  // which axes still need jogging
   Vec3 want = Vec3::Zero();
   for (int a = 0; a < 3; ++a)
     if (std::abs(e[a]) > tol) want[a] = e[a] > 0 ? 1 : -1;
   if (want.isZero()) {
     if (is_target) targets_done_ = path_target_[path_i_] + 1;
+    last_dir_.setZero();
+    slow_ = 1.0;
     if (++path_i_ >= path_.size()) {
       done_ = true;
       return;
@@ -83,7 +94,12 @@ void JogOperator::Update(double t, const Vec3& tcp_true) {
   double far = 0;
   for (int a = 0; a < 3; ++a)
     if (keys[a] != 0) far = std::max(far, std::abs(e[a]));
-  pending_speed_ = far > task_.fine_distance_m ? task_.jog_speed_m_s : task_.fine_speed_m_s;
+  // an overshoot (a key opposite to the last one on an axis) makes the operator slow down
+  for (int a = 0; a < 3; ++a) {
+    if (keys[a] != 0 && last_dir_[a] != 0 && keys[a] != last_dir_[a]) slow_ = std::max(0.1, 0.5 * slow_);
+    if (keys[a] != 0) last_dir_[a] = keys[a];
+  }
+  pending_speed_ = slow_ * (far > task_.fine_distance_m ? task_.jog_speed_m_s : task_.fine_speed_m_s);
   pending_keys_ = keys;
   presses_ += static_cast<int>(keys.cwiseAbs().sum());
   step_ = Step::kPressing;

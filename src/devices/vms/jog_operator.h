@@ -25,6 +25,7 @@ struct JogTask {
   double jog_speed_m_s = 0.10;         // jog speed (override setting)
   double fine_speed_m_s = 0.02;        // fine jog speed for the last centimetres
   double fine_distance_m = 0.03;       // remaining distance below which the operator jogs fine
+  double still_speed_m_s = 0.004;      // the operator judges a position only once the robot looks still
 };
 
 class JogOperator {
@@ -61,6 +62,10 @@ class JogOperator {
   Vec3 pending_keys_ = Vec3::Zero();  // keys going down at next_s_
   double pending_speed_ = 0;
   Vec3 release_at_ = Vec3::Constant(-1);  // per axis: time the key comes up, -1 none planned
+  Vec3 last_dir_ = Vec3::Zero();          // per axis: direction of the last jog toward this waypoint
+  double slow_ = 1.0;                     // speed factor, halved on every overshoot (reversal)
+  Vec3 last_seen_ = Vec3::Zero();
+  double last_seen_s_ = -1;
 };
 
 }  // namespace teletwin::vms

@@ -38,9 +38,7 @@ Vec3 Tremor::At(double t_s) const {
   return v;
 }
 
-namespace {
-
-// squared distance from the segment a-b to a box expanded by c is zero when they intersect
+// the segment a-b intersects the box expanded by c
 bool SegmentHitsBox(const Vec3& a, const Vec3& b, const ObstacleBox& box, double c) {
   const Vec3 lo = box.center_m - box.half_m - Vec3::Constant(c), hi = box.center_m + box.half_m + Vec3::Constant(c);
   // slab test
@@ -60,8 +58,6 @@ bool SegmentHitsBox(const Vec3& a, const Vec3& b, const ObstacleBox& box, double
   return true;
 }
 
-}  // namespace
-
 std::vector<Vec3> TipPath(const Vec3& from, const Vec3& to, std::span<const ObstacleBox> boxes, double clearance_m) {
   double top = -1e9;
   for (const ObstacleBox& b : boxes)
@@ -71,6 +67,48 @@ std::vector<Vec3> TipPath(const Vec3& from, const Vec3& to, std::span<const Obst
   std::vector<Vec3> path;
   if (from.z() < h) path.push_back(Vec3(from.x(), from.y(), h));
   if (to.z() < h) path.push_back(Vec3(to.x(), to.y(), h));
+  path.push_back(to);
+  return path;
+}
+
+namespace {
+
+bool PolylineClear(const Vec3& from, const std::vector<Vec3>& pts, std::span<const ObstacleBox> boxes, double c) {
+  Vec3 a = from;
+  for (const Vec3& b : pts) {
+    for (const ObstacleBox& box : boxes)
+      if (SegmentHitsBox(a, b, box, c)) return false;
+    a = b;
+  }
+  return true;
+}
+
+// horizontal moves from a to b at a's height: one diagonal, or x then y / y then x
+std::vector<Vec3> Horizontal(const Vec3& a, const Vec3& b, bool split, bool y_first) {
+  if (!split) return {Vec3(b.x(), b.y(), a.z())};
+  if (y_first) return {Vec3(a.x(), b.y(), a.z()), Vec3(b.x(), b.y(), a.z())};
+  return {Vec3(b.x(), a.y(), a.z()), Vec3(b.x(), b.y(), a.z())};
+}
+
+}  // namespace
+
+std::vector<Vec3> JogPath(const Vec3& from, const Vec3& to, std::span<const ObstacleBox> boxes, double clearance_m,
+                          bool split_xy) {
+  // vertical first, then across
+  for (bool y_first : {false, true}) {
+    const Vec3 v(from.x(), from.y(), to.z());
+    std::vector<Vec3> path = {v};
+    for (const Vec3& p : Horizontal(v, to, split_xy, y_first)) path.push_back(p);
+    path.back() = to;
+    if (PolylineClear(from, path, boxes, clearance_m)) return path;
+    if (!split_xy) break;
+  }
+  // safe height above every box
+  double top = to.z();  // not from.z(): a high start comes down first (the reach shrinks with height)
+  for (const ObstacleBox& b : boxes) top = std::max(top, b.center_m.z() + b.half_m.z() + clearance_m);
+  const Vec3 up(from.x(), from.y(), top);
+  std::vector<Vec3> path = {up};
+  for (const Vec3& p : Horizontal(up, Vec3(to.x(), to.y(), top), split_xy, false)) path.push_back(p);
   path.push_back(to);
   return path;
 }

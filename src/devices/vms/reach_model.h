@@ -48,4 +48,14 @@ struct ObstacleBox {
 // across, and down (the last point is always `to`)
 std::vector<Vec3> TipPath(const Vec3& from, const Vec3& to, std::span<const ObstacleBox> boxes, double clearance_m);
 
+// axis-aligned via points (world, m) of a jogged tip from `from` to `to`: vertical first then
+// horizontal when that keeps `clearance_m` from every box; otherwise the safe-height route (to the
+// clearance height above the highest box, across, down). split_xy: horizontal moves one axis at a
+// time (x first, or y first when that is clear and x first is not). The last point is `to`.
+std::vector<Vec3> JogPath(const Vec3& from, const Vec3& to, std::span<const ObstacleBox> boxes, double clearance_m,
+                          bool split_xy);
+
+// true when the segment a-b comes within c (per axis) of the box
+bool SegmentHitsBox(const Vec3& a, const Vec3& b, const ObstacleBox& box, double c);
+
 }  // namespace teletwin::vms
