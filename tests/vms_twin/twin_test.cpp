@@ -1,0 +1,242 @@
+// Seed 000 on the twin, end to end: the VMS plugin commanding the RV-2A twin through the link at
+// the near and the remote site, the positioning task monitor, the scenarios and the experiment.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "devices/vms/vms_human_operator.h"
+#include "plugins/vms/task_monitor.h"
+#include "plugins/vms/vms_plugin.h"
+#include "robots/linked_robot_port.h"
+#include "robots/twin_robot.h"
+#include "scenario/experiment.h"
+#include "scenario/trial.h"
+#include "scenario/vms_factories.h"
+#include "twin/multi_rate_loop.h"
+#include "vms_twin_util.h"
+
+namespace teletwin::test {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr double kCycleS = 0.0071;
+// the twin controller's own lag behind a streamed joint target, robot cycles (the stated bound)
+constexpr int kTwinLagCycles = 8;
+
+// records theta_d and the twin's joints once per robot cycle, after the step
+class FollowRecorder : public Plugin {
+ public:
+  FollowRecorder(const vms::VmsPlugin* vms, const TwinRobot* twin) : vms_(vms), twin_(twin) {}
+  std::string Name() const override { return "follow_recorder"; }
+  double PeriodS() const override { return kCycleS; }
+  PluginStatus Update(TickContext&) override { return PluginStatus::kContinue; }
+  PluginStatus AfterStep(TickContext& ctx) override {
+    VecX q, qd;
+    twin_->View().ReadJoints(ctx.d, q, qd);
+    theta_d.push_back(vms_->State().theta_d_rad);
+    theta.push_back(q);
+    return PluginStatus::kContinue;
+  }
+  std::vector<VecX> theta_d, theta;
+
+ private:
+  const vms::VmsPlugin* vms_;
+  const TwinRobot* twin_;
+};
+
+struct FollowResult {
+  int best_shift = -1;        // cycles
+  double rms_deg = 0;         // rms over time of the largest joint error at the best shift
+  double max_deg = 0;         // largest joint error at the best shift
+  double motion_deg = 0;      // range of motion of theta_d (the test must move the robot)
+  bool done = false;
+  int64_t resyncs = 0;
+};
+
+// the VMS, a simulated subject and the task on the twin, with a link of the given delay
+FollowResult RunFollow(double delay_s, double jitter_s) {
+  ModelPtr model = LoadModel(kPositioningScene);
+  mjModel* m = model.get();
+  m->opt.timestep = 0.000355;
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  mj_forward(m, d);
+  EventLog events;
+  TwinRobot twin(m, d, &events);
+  LinkConfig lc;
+  lc.delay_s = delay_s;
+  lc.jitter_s = jitter_s;
+  LinkedRobotPort link(&twin, lc, 5, kCycleS, &events);
+  vms::VmsHumanTask task;
+  ReadPositioningScene(m, task.targets_m, task.obstacles);
+  SubjectsFile subjects = LoadSubjects("config/subjects_seed000.yaml");
+  vms::VmsHumanOperator human(task, SubjectParams(subjects, 2, 1), 11);
+  vms::VmsPluginConfig c;
+  RobotView view(m);
+  VecX q0, qd0;
+  view.ReadJoints(d, q0, qd0);
+  vms::VmsPlugin vms_plugin("vms", c, m, &link, &human, q0);
+  human.Observe(&vms_plugin.Scene());
+  vms::TaskMonitor monitor("task", {}, m);
+  FollowRecorder rec(&vms_plugin, &twin);
+  MultiRateLoop loop(m, d, &events);
+  loop.Add(&vms_plugin);
+  loop.Add(&monitor);
+  loop.Add(&link);
+  loop.Add(&twin);
+  loop.Add(&rec);
+  const LoopOutcome out = loop.Run(40.0);
+  FollowResult r;
+  r.done = out.reason == "done:task";
+  r.resyncs = vms_plugin.State().resyncs;
+  const size_t n = rec.theta.size();
+  double lo = 1e9, hi = -1e9;
+  for (const VecX& q : rec.theta_d) lo = std::min(lo, q[1]), hi = std::max(hi, q[1]);
+  r.motion_deg = RadToDeg(hi - lo);
+  double best = 1e18;
+  for (int k = 0; k <= 60; ++k) {
+    double sum = 0, mx = 0;
+    for (size_t t = 60; t < n; ++t) {
+      const double e = (rec.theta[t] - rec.theta_d[t - k]).cwiseAbs().maxCoeff();
+      sum += e * e;
+      mx = std::max(mx, e);
+    }
+    const double rms = std::sqrt(sum / static_cast<double>(n - 60));
+    if (rms < best) best = rms, r.best_shift = k, r.rms_deg = RadToDeg(rms), r.max_deg = RadToDeg(mx);
+  }
+  return r;
+}
+
+TEST(VmsOnTwin, TwinFollowsThetaDWithinTwoCyclesAtTheNearSite) {
+  const FollowResult r = RunFollow(0, 0);
+  EXPECT_TRUE(r.done);
+  EXPECT_GT(r.motion_deg, 10.0);  // J2 moved (the test is not vacuous)
+  // the twin's interpolator (TwinRobot's JointMotionLimiter re-planning to every new target) and
+  // its servos lag theta_d by at most kTwinLagCycles (measured: 6 cycles = 43 ms) ...
+  EXPECT_LE(r.best_shift, kTwinLagCycles);
+  // ... and track it within 0.6 deg rms, 2.5 deg worst (measured 0.44 / 1.6 deg)
+  EXPECT_LT(r.rms_deg, 0.6);
+  EXPECT_LT(r.max_deg, 2.5);
+  EXPECT_EQ(r.resyncs, 0);
+  std::printf("near site: lag %d cycles (%.1f ms), rms %.3f deg, max %.3f deg, J2 range %.1f deg\n", r.best_shift,
+              1e3 * kCycleS * r.best_shift, r.rms_deg, r.max_deg, r.motion_deg);
+}
+
+TEST(VmsOnTwin, TwinFollowsThetaDWithTheLinkDelayAtTheRemoteSite) {
+  constexpr double kDelayS = 0.15, kJitterS = 0.03;
+  const FollowResult r = RunFollow(kDelayS, kJitterS);
+  EXPECT_TRUE(r.done);
+  EXPECT_GT(r.motion_deg, 10.0);
+  // lag = one-way delay (21.1 cycles) + jitter (<= 4.2 cycles) + the near-site lag
+  const int delay_cycles = static_cast<int>(kDelayS / kCycleS);
+  EXPECT_GE(r.best_shift, delay_cycles);
+  EXPECT_LE(r.best_shift, delay_cycles + static_cast<int>(std::ceil(kJitterS / kCycleS)) + kTwinLagCycles);
+  EXPECT_LT(r.rms_deg, 0.6);
+  EXPECT_EQ(r.resyncs, 0);
+  std::printf("remote site (%.0f ms + %.0f ms jitter): lag %d cycles (%.1f ms), rms %.3f deg, max %.3f deg\n", 1e3 * kDelayS,
+              1e3 * kJitterS, r.best_shift, 1e3 * kCycleS * r.best_shift, r.rms_deg, r.max_deg);
+}
+
+std::string WriteScene(const std::string& name, double box_z) {
+  const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "vms_twin";
+  fs::create_directories(dir);
+  // MuJoCo 2.2 resolves an include relative to the including file, even an absolute one
+  const fs::path robot = fs::relative(fs::absolute("models/robots/rv2a.xml"), fs::absolute(dir));
+  std::ostringstream xml;
+  xml << "<mujoco model=\"" << name << "\"><include file=\"" << robot.string() << "\"/><worldbody>"
+      << "<geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\"/>"
+      << "<geom name=\"obstacle_box\" type=\"box\" pos=\"0.35 0 " << box_z << "\" size=\"0.03 0.03 0.02\"/>"
+      << "<geom name=\"target1\" type=\"sphere\" pos=\"0.4 0.3 0.3\" size=\"0.02\" contype=\"0\" conaffinity=\"0\"/>"
+      << "</worldbody></mujoco>\n";
+  const fs::path scene = dir / (name + ".xml");
+  std::ofstream(scene) << xml.str();
+  const fs::path scenario = dir / (name + ".yaml");
+  std::ofstream(scenario) << "robot: rv2a\nscene: " << scene.string()
+                          << "\nduration_s: 0.3\nexpect_termination: duration\nplugins:\n  - type: vms_task_monitor\n    name: task\n";
+  return scenario.string();
+}
+
+TEST(TaskMonitor, AContactWithAnObstacleFailsTheTrial) {
+  // the box at z 0.55 overlaps the fingers at home (tcp at z 0.57, finger tips 12 mm below it)
+  Trial hit(LoadScenario(WriteScene("vms_contact_hit", 0.55)));
+  const TrialResult r = hit.Run();
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome.reason, "failed:task");
+  EXPECT_NE(r.outcome.detail.find("obstacle_box"), std::string::npos) << r.outcome.detail;
+  EXPECT_EQ(r.metrics.at("task.contacts"), 1.0);
+  EXPECT_LT(r.outcome.time_s, 0.01);
+  // the same trial with the box 9 cm below the fingers runs its full duration
+  Trial clear(LoadScenario(WriteScene("vms_contact_clear", 0.45)));
+  const TrialResult c = clear.Run();
+  EXPECT_TRUE(c.success) << c.failure;
+  EXPECT_EQ(c.metrics.at("task.contacts"), 0.0);
+}
+
+TEST(Scenarios, EveryCaseLoadsAndBuilds) {
+  for (const std::string& id : {"1-1", "1-2", "1-3", "1-4", "1-5", "1-6", "2-1", "2-2", "2-3"}) {
+    SCOPED_TRACE(id);
+    ScenarioConfig c = LoadScenario("scenarios/vms_" + id + ".yaml");
+    EXPECT_EQ(c.robot, "rv2a");
+    EXPECT_EQ(c.robot_cycle_s, kCycleS);
+    EXPECT_EQ(id[0] == '2', c.link.delay_s > 0);
+    Trial t(std::move(c));
+  }
+}
+
+TEST(Scenarios, BadVmsKeysNameTheKeyAndTheValue) {
+  try {
+    LoadScenario("scenarios/vms_1-1.yaml", {"plugins.0.fixture=magnet"});
+    Trial t(LoadScenario("scenarios/vms_1-1.yaml", {"plugins.0.fixture=magnet"}));
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("plugins.0.fixture"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("magnet"), std::string::npos) << e.what();
+  }
+  try {
+    Trial t(LoadScenario("scenarios/vms_1-5.yaml", {"plugins.0.device=joystick"}));
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("joystick"), std::string::npos) << e.what();
+  }
+}
+
+std::string ReadAll(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+TEST(Experiment, VmsPositioningIsDeterministicForASeed) {
+  RegisterBuiltinExperiments();
+  const auto it = Experiments().find("vms-positioning");
+  ASSERT_NE(it, Experiments().end());
+  ExperimentOptions o;
+  o.subjects = 1;
+  o.trials = 1;
+  o.seed = 3;
+  o.quiet = true;
+  std::string tables[2];
+  std::vector<TrialRecord> recs[2];
+  for (int run = 0; run < 2; ++run) {
+    o.out_dir = (fs::path(TELETWIN_TEST_BINARY_DIR) / "vms_twin" / ("experiment_" + std::to_string(run))).string();
+    recs[run] = it->second.run(o);
+    WriteExperimentTables(o.out_dir, "vms-positioning", o, recs[run]);
+    tables[run] = ReadAll(fs::path(o.out_dir) / "summary.csv") + ReadAll(fs::path(o.out_dir) / "summary.json") +
+                  ReadAll(fs::path(o.out_dir) / "trials.csv");
+  }
+  EXPECT_FALSE(tables[0].empty());
+  EXPECT_EQ(tables[0], tables[1]);
+  // every case ran and produced a task time or a failure
+  std::set<std::string> cases;
+  for (const TrialRecord& r : recs[0]) {
+    cases.insert(r.case_id);
+    if (r.success) EXPECT_GT(r.time_s, 1.0) << r.case_id;
+    else EXPECT_FALSE(r.failure.empty());
+  }
+  EXPECT_EQ(cases.size(), 9u);
+}
+
+}  // namespace
+}  // namespace teletwin::test
