@@ -157,8 +157,22 @@ TEST(Fig44, TwoHandsSettleWhereTheResultantTorqueIsZero) {
     if (!at_limit) EXPECT_LT(std::abs(o.tau_Nm[j]), 2e-3) << "joint " << j + 1;
   }
   EXPECT_LT(o.theta_d_dot_rad_s.norm(), 1e-3);
-  std::printf("Fig 4.4: |f_left| = %.2f N, |f_right| = %.2f N, |tau| = %.2e N m\n", o.hands[0].f_World_N.norm(),
-              o.hands[1].f_World_N.norm(), o.tau_Nm.norm());
+  // each hand's own eq. 2.4 torque is far from zero: the equilibrium is a balance, not slack
+  MatX J(3, 6);
+  VecX tau_hand[2];
+  for (int h = 0; h < 2; ++h) {
+    r.kin.PointJacobian(o.hands[h].link, o.hands[h].p_World_pull_m, J);
+    tau_hand[h] = J.transpose() * o.hands[h].f_World_N;
+  }
+  EXPECT_GT(tau_hand[0].norm(), 0.3);
+  EXPECT_GT(tau_hand[1].norm(), 0.3);
+  // the master sums the two (section 2.2); 1e-5: J here is taken one cycle later (the copy moved by
+  // |qd| dt < 1e-5 rad since the master evaluated it)
+  EXPECT_LT((tau_hand[0] + tau_hand[1] - o.tau_Nm).norm(), 1e-5);
+  std::printf("Fig 4.4: |f_left| = %.2f N, |f_right| = %.2f N, |tau_left| = %.2f N m, |tau_right| = %.2f N m, "
+              "|tau_left + tau_right| = %.2e N m\n",
+              o.hands[0].f_World_N.norm(), o.hands[1].f_World_N.norm(), tau_hand[0].norm(), tau_hand[1].norm(),
+              o.tau_Nm.norm());
 }
 
 TEST(Fig45, LeftHandHoldOnLink2KeepsJoints1And2StillWhileTheRightMovesTheRest) {
