@@ -14,6 +14,8 @@
 #   key_release_lag_s    simple reaction to "there" ~0.2 s
 #   release_anticipation how much of the coasting distance the subject anticipates
 #   teach_box_overhead_s enable switch + axis key on the pendant (section 4.2.2 "multiple keys")
+#   obstacle_margin_m    height a subject plans to keep the tip above an obstacle (judged by eye;
+#                        the fingers hang 12 mm below the tcp, a novice cuts it finer)
 # All subjects had teach-box and keyboard experience (Table 4.2), so both profiles share the jog
 # parameters; only the VMS-related ones differ.
 profiles:
@@ -31,6 +33,7 @@ profiles:
     key_release_lag_s: [0.22, 0.03]
     release_anticipation: [0.6, 0.1]
     teach_box_overhead_s: [0.45, 0.08]
+    obstacle_margin_m: [0.05, 0.015]
   experienced:
     reaction_time_s: [0.24, 0.02]
     fitts_a_s: [0.25, 0.04]
@@ -45,6 +48,7 @@ profiles:
     key_release_lag_s: [0.22, 0.03]
     release_anticipation: [0.6, 0.1]
     teach_box_overhead_s: [0.45, 0.08]
+    obstacle_margin_m: [0.07, 0.01]
 # Table 4.2
 subjects:
   - {id: A, profile: novice, gender: male, age: 23, hand: right, vms_experience: false, teach_box_experience: true, keyboard_experience: true}

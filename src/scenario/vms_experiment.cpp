@@ -5,6 +5,7 @@
 // 2 x trials + 2 attempts. Tables 4.3-4.5 are the failures per case and subject, Figs. 4.8-4.10
 // the mean and median task times (WriteExperimentTables).
 
+#include <cstdio>
 #include <iostream>
 
 #include "scenario/experiment.h"
@@ -19,8 +20,11 @@ const std::vector<std::string>& VmsPositioningCases() {
   return cases;
 }
 
-// one attempt of a case by a subject
-TrialRecord RunVmsPositioningTrial(const std::string& case_id, int subject, int attempt, const ExperimentOptions& o) {
+// one attempt of a case by a subject who has already failed it `failures_before` times: after each
+// collision the subject keeps kMarginPerFailureM more height above the obstacles (docs D18)
+constexpr double kMarginPerFailureM = 0.01;
+TrialRecord RunVmsPositioningTrial(const std::string& case_id, int subject, int attempt, int failures_before,
+                                   const ExperimentOptions& o) {
   const std::string file = DataPath("scenarios/vms_" + case_id + ".yaml");
   // where the subject keys live: the operator model (VMS) or the jog plugin (keyboard, teach box)
   const ScenarioConfig probe = LoadScenario(file, o.overrides);
@@ -38,8 +42,14 @@ TrialRecord RunVmsPositioningTrial(const std::string& case_id, int subject, int 
   sets.push_back("seed=" + std::to_string(r.seed));
   sets.push_back(prefix + "subject=" + std::to_string(subject));
   sets.push_back(prefix + "subject_seed=" + std::to_string(o.seed));
+  const vms::HumanParams hp =
+      SubjectParams(LoadSubjects(DataPath("config/subjects_seed000.yaml")), subject, o.seed, &r.subject_profile);
+  if (failures_before > 0) {
+    char margin[64];
+    std::snprintf(margin, sizeof margin, "%.17g", hp.obstacle_margin_m + kMarginPerFailureM * failures_before);
+    sets.push_back(prefix + "clearance_m=" + margin);
+  }
   ScenarioConfig config = LoadScenario(file, sets);
-  SubjectParams(LoadSubjects(DataPath("config/subjects_seed000.yaml")), subject, o.seed, &r.subject_profile);
   Trial trial(std::move(config));
   const TrialResult res = trial.Run();
   r.success = res.success;
@@ -59,10 +69,11 @@ ExperimentInfo VmsPositioningExperiment() {
     std::vector<TrialRecord> out;
     for (const std::string& c : VmsPositioningCases())
       for (int s = 0; s < o.subjects; ++s) {
-        int successes = 0;
+        int successes = 0, failures = 0;
         for (int a = 0; a < 2 * o.trials + 2 && successes < o.trials; ++a) {
-          out.push_back(RunVmsPositioningTrial(c, s, a, o));
+          out.push_back(RunVmsPositioningTrial(c, s, a, failures, o));
           successes += out.back().success;
+          failures += !out.back().success;
           if (!o.quiet)
             std::cerr << "case " << c << " subject " << s << " attempt " << a << ": "
                       << (out.back().success ? "ok " + std::to_string(out.back().time_s) + " s" : out.back().failure) << "\n";

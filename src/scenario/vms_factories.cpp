@@ -114,8 +114,10 @@ std::unique_ptr<Plugin> MakeJog(const PluginSpec& spec, TrialContext& ctx) {
   p.Number("fine_speed_m_s", task.fine_speed_m_s, 1e-4, 1.0);
   p.Number("fine_distance_m", task.fine_distance_m, 0, 1.0);
   p.Number("target_tolerance_m", task.target_tolerance_m, 1e-4, 0.1);
-  p.Number("clearance_m", task.clearance_m, 0, 1.0);
   const vms::HumanParams hp = ReadSubject(p, nullptr);
+  // the subject's own margin unless the scenario fixes one
+  task.clearance_m = hp.obstacle_margin_m;
+  p.Number("clearance_m", task.clearance_m, 0, 1.0);
   p.Finish();
   ReadPositioningScene(ctx.m, task.targets_m, task.obstacles);
   vms::JogPluginConfig c;
@@ -134,10 +136,11 @@ std::unique_ptr<OperatorDevice> MakeVmsHuman(const ScenarioConfig& s, const mjMo
   bool drawn = true;
   op.Bool("obstacles_drawn", drawn);
   op.Number("target_tolerance_m", task.target_tolerance_m, 1e-4, 0.1);
-  op.Number("clearance_m", task.clearance_m, 0, 1.0);
   Vec3Key(op, "tracker_rest_left_m", task.p_Tracker_rest_m[0], -10, 10);
   Vec3Key(op, "tracker_rest_right_m", task.p_Tracker_rest_m[1], -10, 10);
   const vms::HumanParams hp = ReadSubject(op, nullptr);
+  task.clearance_m = hp.obstacle_margin_m;  // the subject's own margin unless the scenario fixes one
+  op.Number("clearance_m", task.clearance_m, 0, 1.0);
   op.Finish();
   const Seed000Params sp = LoadSeed000Config(UserPath(config_file));
   task.tracker_rate_hz = sp.tracker_rate_hz;

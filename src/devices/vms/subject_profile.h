@@ -27,6 +27,7 @@ struct HumanParams {
   double key_release_lag_s = 0.20;       // reaction from "there" to the key released
   double release_anticipation = 0.6;     // fraction of the reaction distance the subject anticipates (0..1)
   double teach_box_overhead_s = 0.35;    // teach box: enable switch + mode/axis keys per jog (section 4.2)
+  double obstacle_margin_m = 0.06;       // height the subject plans to keep the tip above an obstacle, m
 };
 
 // mean and standard deviation of each parameter (name -> {mean, sd}); a draw is clipped to
