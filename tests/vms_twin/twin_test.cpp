@@ -240,3 +240,22 @@ TEST(Experiment, VmsPositioningIsDeterministicForASeed) {
 
 }  // namespace
 }  // namespace teletwin::test
+
+namespace teletwin::test {
+namespace {
+
+TEST(Scenarios, EveryFixtureModeCompletesTheTask) {
+  // section 2.3: the fixture is switchable per scenario; the subject finishes with each of them
+  for (const char* mode : {"off", "sphere", "tunnel"}) {
+    SCOPED_TRACE(mode);
+    Trial t(LoadScenario("scenarios/vms_1-4.yaml", {std::string("plugins.0.fixture=") + mode, "operator.subject=2"}));
+    const TrialResult r = t.Run();
+    EXPECT_TRUE(r.success) << r.failure;
+    EXPECT_GT(r.metrics.at("task.task_time_s"), 2.0);
+    EXPECT_EQ(r.metrics.at("vms.resyncs"), 0.0);
+    std::printf("fixture %-6s: task time %.2f s\n", mode, r.metrics.at("task.task_time_s"));
+  }
+}
+
+}  // namespace
+}  // namespace teletwin::test
