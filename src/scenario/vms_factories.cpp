@@ -68,8 +68,9 @@ std::unique_ptr<Plugin> MakeVms(const PluginSpec& spec, TrialContext& ctx) {
   c.resync_tolerance_rad = DegToRad(tol_deg);
   p.Number("resync_window_s", c.resync_window_s, 0.01, 10);
   p.Finish();
-  if (c.resync_window_s < ctx.scenario.link.delay_s + ctx.scenario.link.jitter_s + 0.05)
-    p.Fail("resync_window_s", "must exceed link.delay_s + link.jitter_s + 0.05 s (the robot's lag), got " +
+  // the fed-back theta answers commands sent a round trip ago, plus the twin's own lag (~43 ms)
+  if (c.resync_window_s < 2 * (ctx.scenario.link.delay_s + ctx.scenario.link.jitter_s) + 0.06)
+    p.Fail("resync_window_s", "must exceed 2 x (link.delay_s + link.jitter_s) + 0.06 s (round trip and the robot's lag), got " +
                                   std::to_string(c.resync_window_s));
   RobotView view(ctx.m);
   VecX q0, qd0;

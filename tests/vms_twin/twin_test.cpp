@@ -259,3 +259,113 @@ TEST(Scenarios, EveryFixtureModeCompletesTheTask) {
 
 }  // namespace
 }  // namespace teletwin::test
+
+namespace teletwin::test {
+namespace {
+
+// a robot that stands still whatever it is told (refused commands, a blocked arm)
+class StuckRobot : public RobotPort {
+ public:
+  StuckRobot(const mjModel* m, const VecX& q) : view_(m) {
+    state_.q_rad = q;
+    state_.qd_rad = VecX::Zero(q.size());
+    state_.valid = true;
+  }
+  std::string Name() const override { return "stuck"; }
+  const RobotInfo& Info() const override { return view_.Info(); }
+  PortStatus SendJoint(double, const VecX&) override { return PortStatus::kOk; }
+  PortStatus SendCartesian(double, const Pose&) override { return PortStatus::kUnsupported; }
+  PortStatus SendGripper(double, double) override { return PortStatus::kOk; }
+  PortStatus Read(double t, JointState& out) override {
+    out = state_;
+    out.stamp_s = t;
+    return PortStatus::kOk;
+  }
+
+ private:
+  RobotView view_;
+  JointState state_;
+};
+
+// a hand that grasps the tip at once and pulls it 20 cm sideways
+class PullingHand : public OperatorDevice {
+ public:
+  explicit PullingHand(Vec3 p_Tracker_tip) : tip_(p_Tracker_tip) {}
+  std::string Name() const override { return "pulling"; }
+  DeviceStatus Read(double t, OperatorFrame& out) override {
+    out = OperatorFrame();
+    out.stamp_s = t;
+    out.X_Tracker_point[static_cast<int>(Tracked::kRightHand)].translation() = tip_ + Vec3(0, std::min(t, 0.5) * 0.4, 0);
+    out.valid[static_cast<int>(Tracked::kRightHand)] = true;
+    out.glove_right.fill(0.9);
+    return DeviceStatus::kOk;
+  }
+
+ private:
+  Vec3 tip_;
+};
+
+TEST(VmsPlugin, TheMasterIsReseededOnTheFedBackThetaWhenTheRobotDoesNotFollow) {
+  ModelPtr model = LoadModel(kPositioningScene);
+  DataPtr d = MakeData(model.get());
+  mj_forward(model.get(), d.get());
+  RobotView view(model.get());
+  VecX q0, qd0;
+  view.ReadJoints(d.get(), q0, qd0);
+  vms::VmsPluginConfig c;  // resync 5 deg outside the command envelope of the last 0.5 s
+  vms::VirtualRobotKinematics k(model.get());
+  // the tracker position that maps onto the tip (inverse of eq. 3.1 with the default calibration)
+  const Vec3 tip_tracker = c.p_Tracker_hand_init_m[1] + (k.TcpWorld() - c.p_World_hand_init_m[1]) / c.hand_scale;
+  PullingHand hand(tip_tracker);
+  for (bool stuck : {false, true}) {
+    SCOPED_TRACE(stuck ? "stuck robot" : "robot that follows");
+    StuckRobot stuck_port(model.get(), q0);
+    EventLog events;
+    // a robot that follows: a port whose state is the last command
+    class Follower : public StuckRobot {
+     public:
+      using StuckRobot::StuckRobot;
+      PortStatus SendJoint(double, const VecX& q) override {
+        last_ = q;
+        return PortStatus::kOk;
+      }
+      PortStatus Read(double t, JointState& out) override {
+        StuckRobot::Read(t, out);
+        if (last_.size()) out.q_rad = last_;
+        return PortStatus::kOk;
+      }
+      VecX last_;
+    } follower(model.get(), q0);
+    RobotPort* port = stuck ? static_cast<RobotPort*>(&stuck_port) : &follower;
+    vms::VmsPlugin plugin("vms", c, model.get(), port, &hand, q0);
+    TickContext ctx{model.get(), d.get(), 0, 0, c.period_s, &events};
+    double worst_gap = 0, gap_after_resync = -1;
+    for (int i = 0; i < Cycles(2.0); ++i) {
+      ctx.time_s = i * c.period_s;
+      const int64_t before = plugin.State().resyncs;
+      plugin.Update(ctx);
+      const double gap = (plugin.State().theta_d_rad - q0).cwiseAbs().maxCoeff();
+      worst_gap = std::max(worst_gap, gap);
+      if (plugin.State().resyncs > before && gap_after_resync < 0) gap_after_resync = gap;
+    }
+    EXPECT_GT(plugin.State().grasps[1], 0);
+    if (stuck) {
+      EXPECT_GE(plugin.State().resyncs, 1);
+      EXPECT_GE(events.Count("vms_resync"), 1u);
+      // re-seeded at rest on the fed-back theta: one cycle later theta_d is within one cycle's
+      // acceleration-limited step of it (a dt^2 < 1e-3 rad)
+      EXPECT_GE(gap_after_resync, 0);
+      EXPECT_LT(gap_after_resync, 1e-3);
+      // the master leads a stuck robot by at most its travel within the window plus the tolerance
+      EXPECT_LT(worst_gap, c.resync_tolerance_rad + DegToRad(330) * c.resync_window_s);
+    } else {
+      EXPECT_EQ(plugin.State().resyncs, 0);
+      EXPECT_GT(worst_gap, DegToRad(10));  // it did move the robot far
+    }
+    std::printf("%s: resyncs %lld, largest |theta_d - theta_0| %.1f deg\n", stuck ? "stuck robot" : "follower",
+                static_cast<long long>(plugin.State().resyncs), RadToDeg(worst_gap));
+  }
+}
+
+}  // namespace
+}  // namespace teletwin::test
