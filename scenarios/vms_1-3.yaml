@@ -11,7 +11,7 @@ link:
 operator:
   model: vms_human
   subjects: config/subjects_seed000.yaml
-  subject: 0
+  subject: 2          # Table 4.2 subject C (experienced); the experiment sets it per subject
   subject_seed: 1
   obstacles_drawn: false
 plugins:

@@ -15,7 +15,7 @@ plugins:
     name: jog
     device: keyboard
     subjects: config/subjects_seed000.yaml
-    subject: 0
+    subject: 2        # Table 4.2 subject C; the experiment sets it per subject
     subject_seed: 1
   - type: vms_task_monitor
     name: task
