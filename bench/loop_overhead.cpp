@@ -7,7 +7,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -17,6 +19,11 @@
 namespace {
 namespace fs = std::filesystem;
 using namespace teletwin;
+
+struct PairedResult {
+  double ratio_median, ratio_total, bare_us, loop_us, loop_rtf, bare_rtf;
+};
+std::map<std::string, PairedResult> paired_results;
 
 constexpr int kStepsPerIteration = 1000;
 
@@ -30,9 +37,9 @@ std::vector<std::string> SmokeScenarios() {
   return out;
 }
 
-// long trials, so the commander keeps the arm moving between waypoints without ending
+// long trials: the commander moves through its waypoints, then holds the last one
 ScenarioConfig BenchConfig(const std::string& file) {
-  return LoadScenario(file, {"duration_s=3600", "log.trajectory_rate_hz=100"});
+  return LoadScenario(file, {"duration_s=3600", "log.trajectory_rate_hz=100", "plugins.0.dwell_s=3000"});
 }
 
 void BareStep(benchmark::State& state, std::string file) {
@@ -70,6 +77,56 @@ void TeletwinLoop(benchmark::State& state, std::string file) {
       static_cast<double>(state.iterations()) * kStepsPerIteration * c.timestep_s, benchmark::Counter::kIsRate);
 }
 
+// thread CPU time in seconds (other processes on a shared machine do not count)
+double ThreadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// the paired measurement: alternate chunks of teletwin's loop and of bare mj_step on the same
+// scene doing the same motion (the bare chunk replays the controls the loop chunk produced, from
+// the same state), so both see the same physics and the same machine state; the ratio is the
+// median of the chunk ratios
+void Paired(benchmark::State& state, std::string file) {
+  const ScenarioConfig c = BenchConfig(file);
+  auto trial = std::make_unique<Trial>(c);
+  const mjModel* m = trial->Model();
+  DataPtr d = MakeData(m);
+  mj_copyData(d.get(), m, trial->Data());
+  std::vector<double> ctrl(static_cast<size_t>(kStepsPerIteration) * m->nu);
+  std::vector<double> ratios;
+  double bare_total = 0, loop_total = 0;
+  for (auto _ : state) {
+    // the bare run starts each chunk where the loop's chunk started
+    mj_copyData(d.get(), m, trial->Data());
+    const double t0 = ThreadCpuSeconds();
+    for (int i = 0; i < kStepsPerIteration; ++i) {
+      trial->Loop().Step();
+      std::copy(trial->Data()->ctrl, trial->Data()->ctrl + m->nu, ctrl.begin() + static_cast<long>(i) * m->nu);
+    }
+    const double t1 = ThreadCpuSeconds();
+    for (int i = 0; i < kStepsPerIteration; ++i) {
+      std::copy(ctrl.begin() + static_cast<long>(i) * m->nu, ctrl.begin() + static_cast<long>(i + 1) * m->nu, d->ctrl);
+      mj_step(m, d.get());
+    }
+    const double t2 = ThreadCpuSeconds();
+    loop_total += t1 - t0;
+    bare_total += t2 - t1;
+    ratios.push_back((t1 - t0) / (t2 - t1));
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const double steps = static_cast<double>(state.iterations()) * kStepsPerIteration;
+  state.counters["ratio_median"] = ratios[ratios.size() / 2];
+  state.counters["ratio_total"] = loop_total / bare_total;
+  state.counters["bare_us_step"] = 1e6 * bare_total / steps;
+  state.counters["loop_us_step"] = 1e6 * loop_total / steps;
+  state.counters["loop_rtf"] = steps * c.timestep_s / loop_total;
+  paired_results[fs::path(file).stem().string()] = {ratios[ratios.size() / 2], loop_total / bare_total,
+                                                     1e6 * bare_total / steps, 1e6 * loop_total / steps,
+                                                     steps * c.timestep_s / loop_total, steps * c.timestep_s / bare_total};
+}
+
 // collects each run's time per iteration to print the ratios at the end
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -82,7 +139,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
     }
   }
   void PrintRatios() const {
-    std::printf("\nloop overhead (teletwin loop time / bare mj_step time, same scene, same run):\n");
+    std::printf("\nloop overhead, paired (alternating chunks of %d steps, thread CPU time):\n", kStepsPerIteration);
+    for (const auto& [scene, p] : paired_results)
+      std::printf("  %-22s ratio %.4f median, %.4f total (goal <= 1.05); mj_step %.2f us, loop %.2f us per step; "
+                  "real-time factor %.1f (bare %.1f)\n",
+                  scene.c_str(), p.ratio_median, p.ratio_total, p.bare_us, p.loop_us, p.loop_rtf, p.bare_rtf);
+    std::printf("\nloop overhead, separate runs (wall time; noisy on a shared machine):\n");
     for (const auto& [name, t] : times_) {
       if (name.rfind("teletwin/", 0) != 0) continue;
       const std::string scene = name.substr(std::string("teletwin/").size());
@@ -105,6 +167,7 @@ int main(int argc, char** argv) {
     const std::string name = fs::path(f).stem().string();
     benchmark::RegisterBenchmark(("bare_mj_step/" + name).c_str(), BareStep, f)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("teletwin/" + name).c_str(), TeletwinLoop, f)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("paired/" + name).c_str(), Paired, f)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
   }
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;
