@@ -4,7 +4,9 @@
 #include <iostream>
 
 #include "command.h"
+#include "scenario/experiment.h"
 #include "scenario/scenario.h"
+#include "scenario/trial.h"
 #include "teletwin_version.h"
 
 namespace teletwin::app {
@@ -23,10 +25,20 @@ int RunList(const std::vector<std::string>& args) {
     std::sort(names.begin(), names.end());
     for (const auto& n : names) std::cout << "  " << n << "\n";
   }
+  auto print = [](const char* title, const std::vector<std::string>& names) {
+    std::cout << title << ":\n";
+    for (const auto& n : names) std::cout << "  " << n << "\n";
+  };
+  print("plugin types", Registry::Instance().PluginTypes());
+  print("operator models", Registry::Instance().OperatorModels());
+  RegisterBuiltinExperiments();
+  std::vector<std::string> experiments;
+  for (const auto& [name, e] : Experiments()) experiments.push_back(name);
+  print("experiments", experiments);
   return 0;
 }
 
-const CommandRegistrar kList({"list", "list robots, scenes and scenarios", "teletwin list", RunList});
+const CommandRegistrar kList({"list", "list robots, scenes, scenarios, plugin types, operator models, experiments", "teletwin list", RunList});
 
 }  // namespace
 }  // namespace teletwin::app
