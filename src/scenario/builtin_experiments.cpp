@@ -10,6 +10,7 @@ void RegisterBuiltinExperiments() {
   done = true;
   // seed experiments are added here, one line each, e.g.
   //   RegisterExperiment(VmsPositioningExperiment());
+  { void RegisterVrPickPlaceExperiment(); RegisterVrPickPlaceExperiment(); }  // seed 003 (scenario/vr_pick_place.cpp)
 }
 
 }  // namespace teletwin

@@ -117,6 +117,7 @@ std::unique_ptr<OperatorDevice> MakeScriptedOperator(const ScenarioConfig& s, co
 void RegisterBuiltins(Registry& registry) {
   registry.AddPlugin("joint_waypoints", MakeJointWaypoints);
   registry.AddOperator("scripted", MakeScriptedOperator);
+  { void RegisterVrPickPlace(Registry&); RegisterVrPickPlace(registry); }  // seed 003 (scenario/vr_pick_place.cpp)
 }
 
 }  // namespace teletwin

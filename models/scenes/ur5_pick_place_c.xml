@@ -1,0 +1,44 @@
+<!-- Seed 003 task (c): stacking: grasp the cube, place it onto the other cube with high accuracy.
+     The UR5 is mounted on the table: the table top is the plane z = 0 of the robot base frame.
+     Cube: 5 cm, 0.1 kg, free joint; grasped physically by the pad friction (no weld).
+     Cameras `side` and `top` as in seed 003 section II.A (two USB cameras, side and above). -->
+<mujoco model="ur5_pick_place_c">
+  <include file="../robots/ur5.xml"/>
+
+  <statistic center="-0.45 0 0.2" extent="0.9"/>
+  <visual>
+    <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
+    <global azimuth="150" elevation="-25" offwidth="1280" offheight="720"/>
+  </visual>
+
+  <asset>
+    <texture name="floor" type="2d" builtin="checker" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3" width="300" height="300"/>
+    <material name="floor" texture="floor" texuniform="true" texrepeat="5 5"/>
+    <material name="glass" rgba="0.6 0.8 1.0 0.25"/>
+  </asset>
+
+  <worldbody>
+    <light name="key" pos="1 -1 3" dir="-0.3 0.3 -1" directional="true"/>
+    <geom name="floor" type="plane" pos="0 0 -0.75" size="0 0 0.05" material="floor"/>
+    <!-- table: top at z = 0 -->
+    <geom name="table" type="box" pos="-0.35 0 -0.02" size="0.65 0.6 0.02" rgba="0.55 0.45 0.35 1"
+          friction="0.6 0.005 0.0001"/>
+    <camera name="side" pos="-0.45 -1.45 0.45" xyaxes="1 0 0 0 0.26 0.97" fovy="50"/>
+    <camera name="top" pos="-0.45 0 1.5" xyaxes="1 0 0 0 1 0" fovy="55"/>
+
+    <body name="cube" pos="-0.55 0.2 0.025">
+      <freejoint name="cube"/>
+      <geom name="cube" type="box" size="0.025 0.025 0.025" mass="0.1" rgba="0.85 0.2 0.2 1"
+            condim="4" friction="1 0.02 0.001"/>
+    </body>
+
+    <!-- the cube to stack on: 5 cm, 0.3 kg, turned 15 deg; the site `goal` marks where the
+         carried cube's centre belongs (checked with the task's tolerances) -->
+    <body name="base_cube" pos="-0.5 -0.2 0.025" euler="0 0 15">
+      <freejoint name="base_cube"/>
+      <geom name="base_cube" type="box" size="0.025 0.025 0.025" mass="0.3" rgba="0.2 0.4 0.85 1"
+            condim="4" friction="1 0.02 0.001"/>
+      <site name="goal" type="box" pos="0 0 0.05" size="0.01 0.01 0.005" rgba="0 1 0 0.2"/>
+    </body>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,18 @@
+# seed 003 task (a): simple grasping: the cube into the transparent box, by a simulated VR operator through eq. 7 and the UR movel emulation
+robot: ur5
+scene: models/scenes/ur5_pick_place_a.xml
+description: "seed 003 task (a): simple grasping: the cube into the transparent box"
+default: true
+seed: 1
+duration_s: 45
+operator:
+  model: vr_operator
+  subject: 0
+plugins:
+  - type: vr_teleop
+    name: teleop
+  - type: pick_place_monitor
+    name: task
+    task: a
+log:
+  trajectory_rate_hz: 50

@@ -1,0 +1,18 @@
+# seed 003 task (b): the cube into the box around the obstacles, by a simulated VR operator through eq. 7 and the UR movel emulation
+robot: ur5
+scene: models/scenes/ur5_pick_place_b.xml
+description: "seed 003 task (b): the cube into the box around the obstacles"
+
+seed: 1
+duration_s: 45
+operator:
+  model: vr_operator
+  subject: 0
+plugins:
+  - type: vr_teleop
+    name: teleop
+  - type: pick_place_monitor
+    name: task
+    task: b
+log:
+  trajectory_rate_hz: 50

@@ -1,0 +1,99 @@
+#include "plugins/vr/vr_teleop.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace teletwin {
+
+VrTeleop::VrTeleop(std::string name, VrTeleopConfig config, OperatorDevice* device, RobotPort* port, EventLog* events,
+                   std::shared_ptr<void> owned)
+    : name_(std::move(name)), config_(config), device_(device), port_(port), events_(events), owned_(std::move(owned)),
+      ur_(port, config.ur, events, name_ + ".ur"), mapping_(config.mapping) {
+  hand_path_.reserve(config_.path_capacity);
+  gripper_path_.reserve(config_.path_capacity);
+  path_t_.reserve(config_.path_capacity);
+}
+
+void VrTeleop::Start(TickContext& ctx) {
+  // the mapping starts with the gripper open (trigger released)
+  port_->SendGripper(ctx.time_s, config_.gripper_open_m);
+}
+
+PluginStatus VrTeleop::Update(TickContext& ctx) {
+  const double now = ctx.time_s;
+  // the controllers
+  vr::ControllerSample sample;
+  const DeviceStatus ds = device_->Read(now, frame_);
+  if (ds != DeviceStatus::kOk || !frame_.Valid(Tracked::kRightHand)) {
+    // a silent controller: hold the robot (the mapping keeps its state)
+    if (device_faults_++ == 0 && events_) events_->Add(now, "device_no_data", name_, "right controller not tracked: holding");
+    ur_.Hold(now);
+    ur_.Cycle(now);
+    return PluginStatus::kContinue;
+  }
+  const Pose& X_Vh = frame_.Point(Tracked::kRightHand);
+  sample.p_Vr_hand_m = X_Vh.translation();
+  sample.q_Vr_hand = Quat(X_Vh.linear());
+  sample.left_button = (frame_.buttons & kButtonLeftMenu) != 0;
+  sample.right_trigger = frame_.trigger_right;
+
+  // the gripper as the robot reports it (FK of the measured joints, like the UR's actual TCP pose)
+  const PortStatus rs = ur_.Read(now, state_);
+  if (rs == PortStatus::kSafetyStop) {
+    reason_ = "robot safety stop";
+    return PluginStatus::kSafetyStop;
+  }
+  if (!state_.valid || state_.q_rad.size() != 6) return PluginStatus::kContinue;  // no state yet over the link
+  const Pose X_Rg = vr::UrForwardKinematics(state_.q_rad, config_.ur.dh);
+
+  const vr::PoseDeltaCommand cmd = mapping_.Update(sample, X_Rg);
+  if (cmd.engage_changed) {
+    if (cmd.engaged) {
+      ++engages_;
+      if (events_) events_->Add(now, "teleop_engaged", name_, "clutch pressed: start poses recorded");
+    } else {
+      ur_.Hold(now);
+      if (events_) events_->Add(now, "teleop_released", name_, "clutch pressed: robot holds");
+    }
+  }
+  if (std::getenv("VR_DEBUG") && (static_cast<long>(now * 1000) % 200) == 0)
+    std::fprintf(stderr, "t=%.3f eng %d hand %.3f %.3f %.3f target %.3f %.3f %.3f meas %.3f %.3f %.3f\n", now, cmd.engaged,
+                 sample.p_Vr_hand_m.x(), sample.p_Vr_hand_m.y(), sample.p_Vr_hand_m.z(), cmd.X_Robot_gripper_target.translation().x(),
+                 cmd.X_Robot_gripper_target.translation().y(), cmd.X_Robot_gripper_target.translation().z(), X_Rg.translation().x(),
+                 X_Rg.translation().y(), X_Rg.translation().z());
+  if (cmd.engaged) {
+    ur_.ServoL(now, cmd.X_Robot_gripper_target);
+    // tracking: the mapped (filtered) hand against the measured gripper
+    const Vec3 p_target = cmd.X_Robot_gripper_target.translation();
+    const double e = (p_target - X_Rg.translation()).norm();
+    track_sum_sq_ += e * e;
+    track_max_m_ = std::max(track_max_m_, e);
+    ++track_n_;
+    if (hand_path_.size() < hand_path_.capacity()) {
+      hand_path_.push_back(p_target);
+      gripper_path_.push_back(X_Rg.translation());
+      path_t_.push_back(now);
+    }
+  }
+  if (cmd.gripper_changed) port_->SendGripper(now, cmd.gripper_closed ? 0.0 : config_.gripper_open_m);
+  const PortStatus cs = ur_.Cycle(now);
+  if (cs == PortStatus::kSafetyStop) {
+    reason_ = "robot safety stop";
+    return PluginStatus::kSafetyStop;
+  }
+  return PluginStatus::kContinue;
+}
+
+double VrTeleop::TrackingRms_m() const { return track_n_ ? std::sqrt(track_sum_sq_ / track_n_) : 0.0; }
+
+void VrTeleop::ReportMetrics(std::map<std::string, double>& metrics) const {
+  metrics[name_ + ".tracking_rms_m"] = TrackingRms_m();
+  metrics[name_ + ".tracking_max_m"] = track_max_m_;
+  metrics[name_ + ".engagements"] = engages_;
+  metrics[name_ + ".clutches"] = engages_ > 0 ? engages_ - 1 : 0;  // re-engagements after the first
+  metrics[name_ + ".device_faults"] = device_faults_;
+  ur_.ReportMetrics(metrics);
+}
+
+}  // namespace teletwin

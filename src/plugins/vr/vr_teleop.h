@@ -1,0 +1,72 @@
+#pragma once
+// Seed 003's teleoperation loop on the twin, one robot cycle (8 ms) at a time: read the operator
+// device (right controller pose, left controller clutch button kButtonLeftMenu, right trigger),
+// tremor-filter and map it by eq. 7 (vr::PoseDeltaMapping: PoseMedianFilter, clutch, alpha,
+// orientation mode), stream the target to the UR controller emulation (UrController::ServoL, the
+// seed's movel per cycle) and open/close the gripper on the trigger. While engaged it records the
+// mapped (filtered) hand path and the measured flange path; the tracking error is the distance
+// between the two at the same instant (RMS and max), as in the seed's Figs. 4-6.
+
+#include <memory>
+#include <vector>
+
+#include "core/vr/pose_delta_mapping.h"
+#include "devices/operator_device.h"
+#include "robots/ur/ur_controller.h"
+#include "twin/plugin.h"
+
+namespace teletwin {
+
+struct VrTeleopConfig {
+  vr::PoseDeltaMappingConfig mapping{};  // eq. 7, filter, trigger thresholds
+  UrControllerConfig ur{};               // movel limits and period (the plugin's period)
+  double gripper_open_m = 0.0425;        // finger target when open [m]; 0 is closed
+  size_t path_capacity = 0;              // recorded samples (reserved at construction)
+};
+
+class VrTeleop : public Plugin {
+ public:
+  // borrows the device, the port (the link or the twin) and the event log; `owned` is kept
+  // alive with the plugin (e.g. the operator's observer)
+  VrTeleop(std::string name, VrTeleopConfig config, OperatorDevice* device, RobotPort* port, EventLog* events,
+           std::shared_ptr<void> owned = nullptr);
+
+  std::string Name() const override { return name_; }
+  double PeriodS() const override { return config_.ur.movel.period_s; }
+  void Start(TickContext& ctx) override;
+  PluginStatus Update(TickContext& ctx) override;
+  void ReportMetrics(std::map<std::string, double>& metrics) const override;
+  std::string StatusReason() const override { return reason_; }
+
+  // the recorded paths while engaged, in the robot base frame [m]: the mapped filtered hand
+  // (the target of eq. 7) and the measured flange, sample by sample
+  const std::vector<Vec3>& HandPath() const { return hand_path_; }
+  const std::vector<Vec3>& GripperPath() const { return gripper_path_; }
+  const std::vector<double>& PathTimes() const { return path_t_; }
+  double TrackingRms_m() const;
+  double TrackingMax_m() const { return track_max_m_; }
+  int Clutches() const { return engages_; }
+  const vr::PoseDeltaMapping& Mapping() const { return mapping_; }
+  UrController& Controller() { return ur_; }
+
+ private:
+  std::string name_;
+  VrTeleopConfig config_;
+  OperatorDevice* device_;
+  RobotPort* port_;
+  EventLog* events_;
+  std::shared_ptr<void> owned_;
+  UrController ur_;
+  vr::PoseDeltaMapping mapping_;
+  OperatorFrame frame_;
+  JointState state_;
+  std::vector<Vec3> hand_path_, gripper_path_;
+  std::vector<double> path_t_;
+  double track_sum_sq_ = 0, track_max_m_ = 0;
+  long track_n_ = 0;
+  int engages_ = 0;
+  int device_faults_ = 0;
+  std::string reason_;
+};
+
+}  // namespace teletwin

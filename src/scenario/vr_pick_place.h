@@ -1,0 +1,14 @@
+#pragma once
+// Seed 003 on the twin: the scenario plugin types `vr_teleop` and `pick_place_monitor`, the
+// operator model `vr_operator`, and the experiment `vr-pick-place` (tasks a, b, c).
+
+#include "scenario/trial.h"
+
+namespace teletwin {
+
+// registers vr_teleop, pick_place_monitor and vr_operator
+void RegisterVrPickPlace(Registry& registry);
+// registers `teletwin experiment vr-pick-place`
+void RegisterVrPickPlaceExperiment();
+
+}  // namespace teletwin
