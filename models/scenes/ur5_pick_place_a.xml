@@ -43,4 +43,12 @@
       <site name="goal" type="box" pos="0 0 0.035" size="0.09 0.09 0.025" rgba="0 1 0 0.1"/>
     </body>
   </worldbody>
+
+  <!-- WORKAROUND (models/robots/ur5.xml WIP): base is welded to the world, so MuJoCo does not
+       filter its parent-child contacts; base_plate overlaps link1_shoulder (15.8 mm) and
+       link2_shoulder (5 mm) at home and locks the shoulder pan. -->
+  <contact>
+    <exclude body1="base" body2="link1"/>
+    <exclude body1="base" body2="link2"/>
+  </contact>
 </mujoco>

@@ -47,4 +47,12 @@
     <geom name="obstacle_wall" type="box" pos="-0.5 -0.02 0.06" size="0.16 0.01 0.06" rgba="0.9 0.6 0.1 1"/>
     <geom name="obstacle_post" type="cylinder" pos="-0.33 -0.1 0.09" size="0.025 0.09" rgba="0.9 0.6 0.1 1"/>
   </worldbody>
+
+  <!-- WORKAROUND (models/robots/ur5.xml WIP): base is welded to the world, so MuJoCo does not
+       filter its parent-child contacts; base_plate overlaps link1_shoulder (15.8 mm) and
+       link2_shoulder (5 mm) at home and locks the shoulder pan. -->
+  <contact>
+    <exclude body1="base" body2="link1"/>
+    <exclude body1="base" body2="link2"/>
+  </contact>
 </mujoco>

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace teletwin {
 
@@ -57,11 +56,6 @@ PluginStatus VrTeleop::Update(TickContext& ctx) {
       if (events_) events_->Add(now, "teleop_released", name_, "clutch pressed: robot holds");
     }
   }
-  if (std::getenv("VR_DEBUG") && (static_cast<long>(now * 1000) % 200) == 0)
-    std::fprintf(stderr, "t=%.3f eng %d hand %.3f %.3f %.3f target %.3f %.3f %.3f meas %.3f %.3f %.3f\n", now, cmd.engaged,
-                 sample.p_Vr_hand_m.x(), sample.p_Vr_hand_m.y(), sample.p_Vr_hand_m.z(), cmd.X_Robot_gripper_target.translation().x(),
-                 cmd.X_Robot_gripper_target.translation().y(), cmd.X_Robot_gripper_target.translation().z(), X_Rg.translation().x(),
-                 X_Rg.translation().y(), X_Rg.translation().z());
   if (cmd.engaged) {
     ur_.ServoL(now, cmd.X_Robot_gripper_target);
     // tracking: the mapped (filtered) hand against the measured gripper

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace teletwin {
@@ -93,9 +92,6 @@ PortStatus UrController::Hold(double now_s) {
 PortStatus UrController::Cycle(double now_s) {
   if (!active_) return PortStatus::kOk;
   const vr::MovelSample& s = movel_.Step();
-  if (std::getenv("VR_DEBUG") && (static_cast<long>(now_s * 1000) % 200) == 0)
-    std::fprintf(stderr, "  movel st %d s %.4f v %.4f lim %d len %.4f ang %.4f\n", static_cast<int>(s.status), s.s, s.tool_speed_m_s,
-                 s.joint_speed_limited, movel_.PathLength_m(), movel_.PathAngle_rad());
   if (s.joint_speed_limited) ++joint_limited_cycles_;
   for (int i = 0; i < 6; ++i)
     max_cmd_speed_ratio_ = std::max(max_cmd_speed_ratio_, std::abs(s.qd_rad_s[i]) / config_.movel.joint_speed_limit_rad_s[i]);
