@@ -1,0 +1,61 @@
+// Seed 003 on the twin: mapping + IK (one teleop cycle's pure work) next to one mj_step of the
+// pick and place scene, and a whole task-a trial's real-time factor.
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/vr/movel.h"
+#include "core/vr/pose_delta_mapping.h"
+#include "scenario/trial.h"
+
+namespace {
+using namespace teletwin;
+
+const char* kScenario = TELETWIN_SOURCE_DIR_STR "/scenarios/vr_pick_place_a.yaml";
+
+void BM_MjStepPickPlaceScene(benchmark::State& state) {
+  Trial t(LoadScenario(kScenario, {"plugins=[]", "operator.model=none"}));
+  for (auto _ : state) mj_step(t.Model(), t.Data());
+}
+BENCHMARK(BM_MjStepPickPlaceScene);
+
+void BM_MappingPlusMovelIkCycle(benchmark::State& state) {
+  vr::PoseDeltaMapping mapping;
+  vr::Movel movel;
+  vr::Joint6 q;
+  q << 0, -1.5708, 1.5708, -1.5708, -1.5708, 0;
+  const Pose X0 = vr::UrForwardKinematics(q);
+  vr::ControllerSample s;
+  s.left_button = true;
+  mapping.Update(s, X0);
+  s.left_button = false;
+  double t = 0;
+  for (auto _ : state) {
+    t += 0.008;
+    s.p_Vr_hand_m = Vec3(0.05 * std::sin(t), 0.05 * std::cos(t), 0.0);
+    const vr::PoseDeltaCommand c = mapping.Update(s, movel.Last().status == vr::MovelStatus::kIdle ? X0 : movel.Last().X_Base_flange);
+    movel.Start(movel.Last().status == vr::MovelStatus::kIdle ? q : movel.Last().q_rad, c.X_Robot_gripper_target,
+                movel.Last().tool_speed_m_s);
+    benchmark::DoNotOptimize(movel.Step());
+  }
+}
+BENCHMARK(BM_MappingPlusMovelIkCycle);
+
+void BM_TaskATrialRealTimeFactor(benchmark::State& state) {
+  double sim = 0, wall = 0;
+  for (auto _ : state) {
+    Trial t(LoadScenario(kScenario));
+    const auto t0 = std::chrono::steady_clock::now();
+    const TrialResult r = t.Run();
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    sim += r.outcome.time_s;
+  }
+  state.counters["real_time_factor"] = sim / wall;
+}
+BENCHMARK(BM_TaskATrialRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
