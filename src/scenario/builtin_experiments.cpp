@@ -4,12 +4,14 @@
 
 namespace teletwin {
 
+// each seed's experiment registration, defined in its own scenario/*.cpp
+void RegisterVrPickPlaceExperiment();
+
 void RegisterBuiltinExperiments() {
   static bool done = false;
   if (done) return;
   done = true;
-  // seed experiments are added here, one line each, e.g.
-  //   RegisterExperiment(VmsPositioningExperiment());
+  RegisterVrPickPlaceExperiment();  // seed 003 (scenario/vr_pick_place.cpp)
 }
 
 }  // namespace teletwin

@@ -130,10 +130,14 @@ std::unique_ptr<OperatorDevice> MakeReplayOperator(const ScenarioConfig& s, cons
 
 }  // namespace
 
+// each seed's registration function, defined in its own scenario/*.cpp
+void RegisterVrPickPlace(Registry& registry);
+
 void RegisterBuiltins(Registry& registry) {
   registry.AddPlugin("joint_waypoints", MakeJointWaypoints);
   registry.AddOperator("scripted", MakeScriptedOperator);
   registry.AddOperator("replay", MakeReplayOperator);
+  RegisterVrPickPlace(registry);  // seed 003 (scenario/vr_pick_place.cpp)
 }
 
 }  // namespace teletwin
