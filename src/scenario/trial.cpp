@@ -94,7 +94,7 @@ Trial::Trial(ScenarioConfig config) : config_(std::move(config)) {
     operator_ = std::make_unique<RecordingOperator>((*f)(c, m));
   }
 
-  TrialContext ctx{c, m, d, events_, *twin_, *link_, operator_.get()};
+  TrialContext ctx{c, m, d, events_, *twin_, *link_, operator_.get(), operator_ ? operator_->Inner() : nullptr};
   for (const PluginSpec& spec : c.plugins) {
     const PluginFactory* f = reg.Plugin(spec.type);
     if (!f)

@@ -30,7 +30,8 @@ struct TrialContext {
   EventLog& events;
   TwinRobot& twin;          // the robot end itself
   RobotPort& port;          // the robot as the operator side sees it (through the link)
-  OperatorDevice* operator_device;  // nullptr for operator model "none"
+  OperatorDevice* operator_device;  // what plugins read (records every frame); nullptr for "none"
+  OperatorDevice* operator_model;   // the operator model itself, for factories that configure it
 };
 
 using PluginFactory = std::function<std::unique_ptr<Plugin>(const PluginSpec&, TrialContext&)>;

@@ -83,7 +83,7 @@ std::unique_ptr<Plugin> MakeVrTeleop(const PluginSpec& spec, TrialContext& ctx) 
   c.path_capacity = static_cast<size_t>(ctx.scenario.duration_s / c.ur.movel.period_s) + 2;
   std::shared_ptr<VrTaskObserver> observer;
   // the operator model's eyes (the cameras) and its practice with the mapping
-  if (auto* model = dynamic_cast<VrOperatorModel*>(ctx.operator_device)) {
+  if (auto* model = dynamic_cast<VrOperatorModel*>(ctx.operator_model)) {
     observer = std::make_shared<MujocoTaskObserver>(ctx.m, ctx.d);
     model->Attach(observer.get(), VrMappingKnowledge{c.mapping.alpha, c.mapping.scale_rotation, c.mapping.R_RobotVr});
   }

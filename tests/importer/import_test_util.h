@@ -17,9 +17,14 @@ namespace teletwin::importer::test {
 
 namespace fs = std::filesystem;
 
-// a fresh, empty folder under the build tree for one test's outputs
+// a fresh, empty folder under the build tree for one test's outputs; the running test's own name
+// is part of the path, so tests that ctest runs in parallel processes never share a folder
 inline fs::path OutDir(const std::string& name) {
-  const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "importer_out" / name;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "no_test";
+  for (char& c : test)
+    if (c == '/') c = '_';
+  const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "importer_out" / test / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
