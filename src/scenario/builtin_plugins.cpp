@@ -19,9 +19,6 @@ double CommanderPeriod(YamlMap& p, const ScenarioConfig& s) {
 
 std::unique_ptr<Plugin> MakeJointWaypoints(const PluginSpec& spec, TrialContext& ctx) {
   YamlMap p = PluginParams(ctx.scenario, spec);
-  std::string ignored;
-  p.String("type", ignored);
-  p.String("name", ignored);
   JointWaypointsConfig c;
   c.period_s = CommanderPeriod(p, ctx.scenario);
   double tol_deg = RadToDeg(c.tolerance_rad), settle = RadToDeg(c.settle_speed_rad_s);

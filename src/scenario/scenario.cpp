@@ -34,7 +34,11 @@ std::string UserPath(const std::string& path) {
 }
 
 YamlMap PluginParams(const ScenarioConfig& scenario, const PluginSpec& spec) {
-  return YamlMap(spec.params, &scenario.source, spec.key);
+  YamlMap map(spec.params, &scenario.source, spec.key);
+  // type and name were read by LoadScenario
+  map.Raw("type");
+  map.Raw("name");
+  return map;
 }
 
 namespace {

@@ -52,7 +52,8 @@ struct ScenarioConfig {
   YamlSource source;           // for plugin factories' messages
 };
 
-// a scenario's plugin factories read their own parameters with this (source and prefix set)
+// a scenario's plugin factories read their own parameters with this (source and prefix set,
+// `type` and `name` already consumed)
 YamlMap PluginParams(const ScenarioConfig& scenario, const PluginSpec& spec);
 
 // loads a scenario: defaults, then the file, then overrides ("key=value"); throws ConfigError

@@ -17,39 +17,81 @@
 namespace teletwin {
 namespace {
 
-// config/seed003.yaml's mapping, filter and movel table as the defaults of vr_teleop
+// config/seed003.yaml's mapping, filter and movel table as the defaults of vr_teleop. The file is
+// read strictly: a wrong type or an unknown key is an error naming the file, line and key (the
+// descriptive keys that only document the seed are consumed by name).
 void Seed003Defaults(VrTeleopConfig& c) {
   const std::string path = DataPath("config/seed003.yaml");
-  if (!std::filesystem::exists(path)) return;
+  YamlSource src{path, {}};
   const YAML::Node y = LoadYamlFile(path);
-  const YAML::Node mp = y["mapping"], f = y["filter"], r = y["robot"], op = y["operator"];
-  if (mp["alpha"]) c.mapping.alpha = mp["alpha"].as<double>();
-  if (mp["scale_rotation"]) c.mapping.scale_rotation = mp["scale_rotation"].as<bool>();
-  if (mp["orientation_mode"])
-    c.mapping.orientation_mode = mp["orientation_mode"].as<std::string>() == "seed_euler_add" ? vr::OrientationMode::kSeedEulerAdd
-                                                                                               : vr::OrientationMode::kCompose;
-  if (mp["R_hr"] && mp["R_hr"].size() == 3)
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) c.mapping.R_RobotVr(i, j) = mp["R_hr"][i][j].as<double>();
-  if (f["window"]) c.mapping.filter.window = f["window"].as<int>();
-  if (f["trim"]) c.mapping.filter.trim = f["trim"].as<int>();
-  if (op["gripper_trigger"]) {
-    c.mapping.trigger_close_threshold = op["gripper_trigger"]["close_threshold"].as<double>();
-    c.mapping.trigger_open_threshold = op["gripper_trigger"]["open_threshold"].as<double>();
+  YamlMap root(y, &src, "");
+  auto consume = [](YamlMap& m, std::initializer_list<const char*> keys) {
+    for (const char* k : keys) m.Raw(k);
+  };
+  if (auto op = root.Map("operator")) {
+    consume(*op, {"device", "tracking_rate_hz", "right_controller", "left_controller", "clutch"});
+    if (auto t = op->Map("gripper_trigger")) {
+      t->Number("close_threshold", c.mapping.trigger_close_threshold, 0, 1);
+      t->Number("open_threshold", c.mapping.trigger_open_threshold, 0, 1);
+      t->Finish();
+    }
+    op->Finish();
   }
-  if (const YAML::Node mv = r["movel"]) {
-    c.ur.movel.tool_speed_m_s = mv["tool_speed_m_s"].as<double>();
-    c.ur.movel.tool_accel_m_s2 = mv["tool_accel_m_s2"].as<double>();
-    c.ur.movel.tool_angular_speed_rad_s = DegToRad(mv["tool_angular_speed_deg_s"].as<double>());
-    c.ur.movel.tool_angular_accel_rad_s2 = DegToRad(mv["tool_angular_accel_deg_s2"].as<double>());
+  if (auto mp = root.Map("mapping")) {
+    consume(*mp, {"alpha_values", "euler_convention"});
+    mp->Number("alpha", c.mapping.alpha, 0.01, 100);
+    mp->Bool("scale_rotation", c.mapping.scale_rotation);
+    std::string mode = "compose";
+    mp->Choice("orientation_mode", mode, {"compose", "seed_euler_add"});
+    c.mapping.orientation_mode = mode == "seed_euler_add" ? vr::OrientationMode::kSeedEulerAdd : vr::OrientationMode::kCompose;
+    const YAML::Node R = mp->Raw("R_hr");
+    if (R.IsDefined()) {
+      if (!R.IsSequence() || R.size() != 3) mp->Fail("R_hr", "expected 3 rows of 3 numbers, got '" + NodeText(R) + "'");
+      for (int i = 0; i < 3; ++i) {
+        YAML::Node holder;
+        holder["row"] = R[i];
+        YamlMap row(holder, &src, "mapping.R_hr." + std::to_string(i));
+        std::vector<double> v;
+        row.Numbers("row", v, 3, -1, 1);
+        for (int j = 0; j < 3; ++j) c.mapping.R_RobotVr(i, j) = v[j];
+      }
+      if (!(c.mapping.R_RobotVr * c.mapping.R_RobotVr.transpose()).isIdentity(1e-9) || c.mapping.R_RobotVr.determinant() < 0)
+        mp->Fail("R_hr", "is not a rotation matrix (orthonormal, determinant +1)");
+    }
+    mp->Finish();
   }
+  if (auto f = root.Map("filter")) {
+    consume(*f, {"kind"});
+    long long window = c.mapping.filter.window, trim = c.mapping.filter.trim;
+    f->Integer("window", window, 1, 101);
+    f->Integer("trim", trim, 0, 50);
+    if (window % 2 == 0) f->Fail("window", "must be odd, got " + std::to_string(window));
+    if (2 * trim >= window) f->Fail("trim", "must leave at least one sample of the window, got " + std::to_string(trim));
+    c.mapping.filter.window = static_cast<int>(window);
+    c.mapping.filter.trim = static_cast<int>(trim);
+    f->Finish();
+  }
+  if (auto r = root.Map("robot")) {
+    consume(*r, {"model", "pose_format", "command", "control_period_ms", "joint_speed_limit_deg_s", "joint_range_deg", "dh"});
+    if (auto mv = r->Map("movel")) {
+      double w = RadToDeg(c.ur.movel.tool_angular_speed_rad_s), wa = RadToDeg(c.ur.movel.tool_angular_accel_rad_s2);
+      mv->Number("tool_speed_m_s", c.ur.movel.tool_speed_m_s, 1e-4, 3);
+      mv->Number("tool_accel_m_s2", c.ur.movel.tool_accel_m_s2, 1e-4, 100);
+      mv->Number("tool_angular_speed_deg_s", w, 1e-3, 3600);
+      mv->Number("tool_angular_accel_deg_s2", wa, 1e-3, 36000);
+      mv->Number("blend_radius_m", c.ur.movel.blend_radius_m, 0, 1);
+      c.ur.movel.tool_angular_speed_rad_s = DegToRad(w);
+      c.ur.movel.tool_angular_accel_rad_s2 = DegToRad(wa);
+      mv->Finish();
+    }
+    r->Finish();
+  }
+  consume(root, {"cameras", "experiment"});
+  root.Finish();
 }
 
 std::unique_ptr<Plugin> MakeVrTeleop(const PluginSpec& spec, TrialContext& ctx) {
   YamlMap p = PluginParams(ctx.scenario, spec);
-  std::string ignored;
-  p.String("type", ignored);
-  p.String("name", ignored);
   VrTeleopConfig c;
   Seed003Defaults(c);
   c.ur.movel.period_s = ctx.scenario.robot_cycle_s;
@@ -96,9 +138,6 @@ std::unique_ptr<Plugin> MakeVrTeleop(const PluginSpec& spec, TrialContext& ctx) 
 
 std::unique_ptr<Plugin> MakePickPlaceMonitor(const PluginSpec& spec, TrialContext& ctx) {
   YamlMap p = PluginParams(ctx.scenario, spec);
-  std::string ignored;
-  p.String("type", ignored);
-  p.String("name", ignored);
   PickPlaceMonitorConfig c;
   std::string task = "a";
   p.Choice("task", task, {"a", "b", "c"});
