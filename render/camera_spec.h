@@ -1,0 +1,71 @@
+#pragma once
+// How a frame is viewed: a named model camera, a free orbit camera, a camera tracking a body, or
+// an explicit pose (the operator's head / VR headset viewpoint).
+
+#include <string>
+
+#include "core/types.h"
+
+namespace teletwin::render {
+
+// a viewpoint; build one with the static functions below
+struct CameraSpec {
+  enum class Kind {
+    kModelDefault,  // MuJoCo's default free camera for the model (mjv_defaultFreeCamera)
+    kFixed,         // a <camera> of the model, by name
+    kFree,          // orbit camera around lookat
+    kTracking,      // orbit camera that follows a body
+    kPose,          // explicit pose X_World_Cam and vertical field of view
+  };
+  Kind kind = Kind::kModelDefault;
+  std::string name;                    // camera name (kFixed) or body name (kTracking)
+  Vec3 lookat_World_m = Vec3::Zero();  // orbit centre (kFree), world frame, m
+  double distance_m = 2.0;             // orbit distance (kFree, kTracking), m
+  double azimuth_rad = 0.0;            // orbit azimuth about world z (kFree, kTracking), rad
+  double elevation_rad = -0.35;        // orbit elevation, negative looks down (kFree, kTracking), rad
+  // camera position (kPose), world frame, m
+  Vec3 p_World_cam_m = Vec3::Zero();
+  // camera orientation (kPose): columns are the camera axes in the world frame, MuJoCo/OpenGL
+  // convention: x right, y up, the camera looks along -z
+  Mat3 R_World_cam = Mat3::Identity();
+  double fovy_rad = 45.0 * kDegToRad;  // vertical field of view (kPose), rad
+
+  // the model's default free camera
+  static CameraSpec ModelDefault() { return {}; }
+  // the model camera called `camera_name`
+  static CameraSpec Fixed(std::string camera_name) {
+    CameraSpec c;
+    c.kind = Kind::kFixed;
+    c.name = std::move(camera_name);
+    return c;
+  }
+  // an orbit camera around lookat (world, m) at distance (m), azimuth and elevation (rad)
+  static CameraSpec Free(const Vec3& lookat, double distance, double azimuth, double elevation) {
+    CameraSpec c;
+    c.kind = Kind::kFree;
+    c.lookat_World_m = lookat;
+    c.distance_m = distance;
+    c.azimuth_rad = azimuth;
+    c.elevation_rad = elevation;
+    return c;
+  }
+  // an orbit camera following body `body_name` (distance m, azimuth and elevation rad)
+  static CameraSpec Tracking(std::string body_name, double distance, double azimuth, double elevation) {
+    CameraSpec c = Free(Vec3::Zero(), distance, azimuth, elevation);
+    c.kind = Kind::kTracking;
+    c.name = std::move(body_name);
+    return c;
+  }
+  // an explicit camera pose: position (world, m), rotation R_World_cam (x right, y up, looking
+  // along -z) and vertical field of view (rad)
+  static CameraSpec Pose(const Vec3& p_World_cam, const Mat3& R_World_cam, double fovy) {
+    CameraSpec c;
+    c.kind = Kind::kPose;
+    c.p_World_cam_m = p_World_cam;
+    c.R_World_cam = R_World_cam;
+    c.fovy_rad = fovy;
+    return c;
+  }
+};
+
+}  // namespace teletwin::render
