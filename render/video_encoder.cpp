@@ -8,6 +8,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <cfenv>
 #include <cstring>
 #include <filesystem>
 
@@ -22,9 +23,28 @@ std::string AvErrorText(int err) {
   return buf;
 }
 
+// x264's rate control and lookahead use floating point, so its output depends on the calling
+// thread's FP environment. Mesa's llvmpipe switches denormals-to-zero on in threads that render,
+// which made the same frames encode differently on the render thread and on a fresh encoder
+// thread. Every call into the codec runs under the default environment instead.
+class DefaultFpEnvironment {
+ public:
+  DefaultFpEnvironment() {
+    std::fegetenv(&saved_);
+    std::fesetenv(FE_DFL_ENV);
+  }
+  ~DefaultFpEnvironment() { std::fesetenv(&saved_); }
+  DefaultFpEnvironment(const DefaultFpEnvironment&) = delete;
+  DefaultFpEnvironment& operator=(const DefaultFpEnvironment&) = delete;
+
+ private:
+  std::fenv_t saved_;
+};
+
 }  // namespace
 
 VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(options) {
+  const DefaultFpEnvironment fp_env;
   const std::string& path = options.path;
   if (path.empty()) throw RenderError("video: output path is empty");
   if (options.width <= 0 || options.height <= 0 || options.width % 2 || options.height % 2) {
@@ -91,6 +111,9 @@ VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(option
                         AV_PIX_FMT_YUV420P, SWS_BILINEAR | SWS_BITEXACT | SWS_ACCURATE_RND,
                         nullptr, nullptr, nullptr);
   if (!sws_) Fail("cannot create the RGB -> YUV420P converter", 0);
+  constexpr int kRowAlign = 64, kTailPadding = 64;
+  staging_stride_ = (options.width * 3 + kRowAlign - 1) / kRowAlign * kRowAlign;
+  staging_.assign(static_cast<size_t>(staging_stride_) * options.height + kTailPadding, 0);
 }
 
 VideoEncoder::~VideoEncoder() {
@@ -125,6 +148,7 @@ void VideoEncoder::Fail(const std::string& what, int av_error) {
 }
 
 void VideoEncoder::Push(const Image& frame) {
+  const DefaultFpEnvironment fp_env;
   if (closed_) throw RenderError("video '" + options_.path + "': Push after Close");
   if (frame.width != options_.width || frame.height != options_.height) {
     Fail("frame " + std::to_string(frames_) + " is " + std::to_string(frame.width) + "x" +
@@ -134,8 +158,14 @@ void VideoEncoder::Push(const Image& frame) {
   }
   int err = av_frame_make_writable(frame_);
   if (err < 0) Fail("cannot make the frame writable", err);
-  const uint8_t* src[1] = {frame.rgb.data()};
-  const int stride[1] = {frame.width * 3};
+  // swscale's SIMD reads up to 16 bytes past a row (valgrind: past the end of the image), so
+  // the input goes through a padded staging buffer whose padding is always zero
+  for (int y = 0; y < frame.height; ++y) {
+    std::memcpy(staging_.data() + static_cast<size_t>(y) * staging_stride_, frame.At(0, y),
+                static_cast<size_t>(frame.width) * 3);
+  }
+  const uint8_t* src[1] = {staging_.data()};
+  const int stride[1] = {staging_stride_};
   sws_scale(sws_, src, stride, 0, frame.height, frame_->data, frame_->linesize);
   frame_->pts = frames_;  // exact timestamps: pts = frame index in time base 1/fps
   Encode(frame_);
@@ -158,6 +188,7 @@ void VideoEncoder::Encode(AVFrame* frame) {
 
 void VideoEncoder::Close() {
   if (closed_) return;
+  const DefaultFpEnvironment fp_env;
   Encode(nullptr);
   int err = av_write_trailer(fmt_);
   if (err < 0) Fail("cannot finish the mp4 (faststart rewrite)", err);

@@ -67,6 +67,8 @@ class VideoEncoder {
   AVFrame* frame_ = nullptr;
   AVPacket* packet_ = nullptr;
   SwsContext* sws_ = nullptr;
+  std::vector<uint8_t> staging_;  // padded RGB input of swscale (height x staging_stride_ + pad)
+  int staging_stride_ = 0;        // bytes per staging row
   int64_t frames_ = 0;
   bool header_written_ = false;
   bool closed_ = false;
