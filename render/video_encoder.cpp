@@ -3,12 +3,12 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/cpu.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
 
-#include <cfenv>
 #include <cstring>
 #include <filesystem>
 
@@ -23,28 +23,35 @@ std::string AvErrorText(int err) {
   return buf;
 }
 
-// x264's rate control and lookahead use floating point, so its output depends on the calling
-// thread's FP environment. Mesa's llvmpipe switches denormals-to-zero on in threads that render,
-// which made the same frames encode differently on the render thread and on a fresh encoder
-// thread. Every call into the codec runs under the default environment instead.
-class DefaultFpEnvironment {
- public:
-  DefaultFpEnvironment() {
-    std::fegetenv(&saved_);
-    std::fesetenv(FE_DFL_ENV);
+// the row padding of the input planes (beyond width, up to linesize) is zeroed so that no SIMD
+// over-read can ever see stale heap contents
+void ZeroFrameBuffers(AVFrame* frame) {
+  for (AVBufferRef* buf : frame->buf) {
+    if (buf) std::memset(buf->data, 0, buf->size);
   }
-  ~DefaultFpEnvironment() { std::fesetenv(&saved_); }
-  DefaultFpEnvironment(const DefaultFpEnvironment&) = delete;
-  DefaultFpEnvironment& operator=(const DefaultFpEnvironment&) = delete;
+}
 
- private:
-  std::fenv_t saved_;
-};
+// x264's AVX-512 code paths made the output depend on stale heap memory here (same frames,
+// different files once Mesa's llvmpipe threads had run; asm=0 or asm capped at AVX2 gave the
+// same bytes every time, and SSE4.2 and AVX2 gave identical files). The x264 instruction set is
+// therefore capped at AVX2, intersected with what this CPU has (x264 capability names).
+std::string X264AsmCaps() {
+  const int f = av_get_cpu_flags();
+  const int avx2 = AV_CPU_FLAG_AVX2 | AV_CPU_FLAG_FMA3 | AV_CPU_FLAG_BMI2 | AV_CPU_FLAG_AVX;
+  if ((f & avx2) == avx2) return "AVX2";
+  if (f & AV_CPU_FLAG_AVX) return "AVX";
+  if (f & AV_CPU_FLAG_SSE42) return "SSE4.2";
+  if (f & AV_CPU_FLAG_SSE4) return "SSE4";
+  if (f & AV_CPU_FLAG_SSSE3) return "SSSE3";
+  if (f & AV_CPU_FLAG_SSE3) return "SSE3";
+  if (f & AV_CPU_FLAG_SSE2) return "SSE2";
+  if (f & AV_CPU_FLAG_MMXEXT) return "MMX2";
+  return "";  // not x86: x264's own detection
+}
 
 }  // namespace
 
 VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(options) {
-  const DefaultFpEnvironment fp_env;
   const std::string& path = options.path;
   if (path.empty()) throw RenderError("video: output path is empty");
   if (options.width <= 0 || options.height <= 0 || options.width % 2 || options.height % 2) {
@@ -55,6 +62,9 @@ VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(option
   if (options.fps <= 0) throw RenderError("video '" + path + "': fps must be positive, got " + std::to_string(options.fps));
   if (options.threads <= 0) throw RenderError("video '" + path + "': threads must be positive");
   tmp_path_ = path + ".tmp";
+  // x264's per-file statistics go to stderr at ffmpeg's default INFO level; keep warnings only
+  // unless the application chose a level itself
+  if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_WARNING);
 
   int err = avformat_alloc_output_context2(&fmt_, nullptr, "mp4", tmp_path_.c_str());
   if (err < 0 || !fmt_) Fail("cannot create the mp4 muxer", err);
@@ -78,8 +88,10 @@ VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(option
   AVDictionary* codec_opts = nullptr;
   av_dict_set(&codec_opts, "preset", options.preset.c_str(), 0);
   av_dict_set(&codec_opts, "crf", std::to_string(options.crf).c_str(), 0);
-  // sliced threads off, x264's default deterministic mode kept
-  av_dict_set(&codec_opts, "x264-params", "sliced-threads=0", 0);
+  // sliced threads off, x264's default deterministic mode kept, SIMD capped (see X264AsmCaps)
+  std::string x264_params = "sliced-threads=0";
+  if (const std::string caps = X264AsmCaps(); !caps.empty()) x264_params += ":asm=" + caps;
+  av_dict_set(&codec_opts, "x264-params", x264_params.c_str(), 0);
   err = avcodec_open2(ctx_, codec, &codec_opts);
   av_dict_free(&codec_opts);
   if (err < 0) Fail("cannot open libx264 (preset '" + options.preset + "')", err);
@@ -106,6 +118,7 @@ VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(option
   frame_->height = options.height;
   err = av_frame_get_buffer(frame_, 0);
   if (err < 0) Fail("cannot allocate a frame", err);
+  ZeroFrameBuffers(frame_);
   // bit-exact, accurately rounded conversion: the same on every CPU
   sws_ = sws_getContext(options.width, options.height, AV_PIX_FMT_RGB24, options.width, options.height,
                         AV_PIX_FMT_YUV420P, SWS_BILINEAR | SWS_BITEXACT | SWS_ACCURATE_RND,
@@ -148,7 +161,6 @@ void VideoEncoder::Fail(const std::string& what, int av_error) {
 }
 
 void VideoEncoder::Push(const Image& frame) {
-  const DefaultFpEnvironment fp_env;
   if (closed_) throw RenderError("video '" + options_.path + "': Push after Close");
   if (frame.width != options_.width || frame.height != options_.height) {
     Fail("frame " + std::to_string(frames_) + " is " + std::to_string(frame.width) + "x" +
@@ -156,8 +168,10 @@ void VideoEncoder::Push(const Image& frame) {
              std::to_string(options_.height),
          0);
   }
+  const uint8_t* before = frame_->data[0];
   int err = av_frame_make_writable(frame_);
   if (err < 0) Fail("cannot make the frame writable", err);
+  if (frame_->data[0] != before) ZeroFrameBuffers(frame_);
   // swscale's SIMD reads up to 16 bytes past a row (valgrind: past the end of the image), so
   // the input goes through a padded staging buffer whose padding is always zero
   for (int y = 0; y < frame.height; ++y) {
@@ -188,7 +202,6 @@ void VideoEncoder::Encode(AVFrame* frame) {
 
 void VideoEncoder::Close() {
   if (closed_) return;
-  const DefaultFpEnvironment fp_env;
   Encode(nullptr);
   int err = av_write_trailer(fmt_);
   if (err < 0) Fail("cannot finish the mp4 (faststart rewrite)", err);
