@@ -1,0 +1,222 @@
+// Frames per second of a recorded trial (physics + render + H.264 encode) for a robot-sized model
+// at 640x480 and 1280x720, against MuJoCo's own `mujoco-record` sample (GLFW under Xvfb, raw RGB
+// output) on the same model, resolution and frame count, measured in the same run.
+//
+// Both sides are timed in steady state: each runs twice, with N and N/4 frames, and the rate is
+// (N - N/4) / (t_N - t_N/4), so start-up (Xvfb, GLFW, model compile, GL context) cancels out.
+// mujoco-record always reads depth back too and writes 3 bytes per pixel to disk; teletwin
+// encodes H.264 instead. Its frame rule differs (a frame when more than 1/fps has passed), so
+// teletwin is run until it has produced exactly the frame count mujoco-record wrote.
+//
+//   ./build/bench/bench_render_fps            (TELETWIN_BENCH_FRAMES=N to change N, default 60)
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "render/trial_video.h"
+#include "twin/mujoco_model.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using teletwin::render::CameraSpec;
+using teletwin::render::TrialVideo;
+using teletwin::render::VideoOptions;
+
+constexpr const char* kModel = "/usr/share/mujoco/model/humanoid/humanoid.xml";
+constexpr int kFps = 30;
+
+int FrameCount() {
+  const char* env = std::getenv("TELETWIN_BENCH_FRAMES");
+  return env ? std::max(8, std::atoi(env)) : 60;
+}
+
+fs::path WorkDir() {
+  fs::path dir = fs::temp_directory_path() / ("teletwin_bench_render_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+// a copy of the model whose off-screen buffer is width x height (mujoco-record renders at it)
+std::string SizedModel(int width, int height) {
+  std::ifstream in(kModel);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string xml = ss.str();
+  if (xml.empty()) return {};
+  if (std::regex_search(xml, std::regex(R"(offwidth=")"))) {
+    xml = std::regex_replace(xml, std::regex(R"(offwidth="\d+")"), "offwidth=\"" + std::to_string(width) + "\"");
+    xml = std::regex_replace(xml, std::regex(R"(offheight="\d+")"), "offheight=\"" + std::to_string(height) + "\"");
+  } else {
+    xml = std::regex_replace(xml, std::regex(R"((<mujoco[^>]*>))"),
+                             "$1<visual><global offwidth=\"" + std::to_string(width) + "\" offheight=\"" +
+                                 std::to_string(height) + "\"/></visual>",
+                             std::regex_constants::format_first_only);
+  }
+  const fs::path path = WorkDir() / ("humanoid_" + std::to_string(width) + "x" + std::to_string(height) + ".xml");
+  std::ofstream(path) << xml;
+  return path.string();
+}
+
+double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// runs mujoco-record for `duration` simulated seconds; returns wall time and frames written
+struct RecordRun {
+  double seconds = 0;
+  int64_t frames = 0;
+};
+RecordRun RunMujocoRecord(const std::string& model, double duration, int width, int height) {
+  const fs::path out = WorkDir() / "record.rgb";
+  fs::remove(out);
+  const std::string cmd = "xvfb-run -a mujoco-record '" + model + "' " + std::to_string(duration) + " " +
+                          std::to_string(kFps) + " '" + out.string() + "' > /dev/null 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  // mujoco-record 2.2 exits with status 1 even after a successful recording: judge by the file
+  (void)std::system(cmd.c_str());
+  const auto t1 = std::chrono::steady_clock::now();
+  RecordRun run;
+  if (!fs::exists(out)) return run;
+  run.seconds = Seconds(t0, t1);
+  run.frames = static_cast<int64_t>(fs::file_size(out) / (static_cast<uint64_t>(width) * height * 3));
+  fs::remove(out);
+  return run;
+}
+
+// the teletwin settings compared
+struct Variant {
+  const char* name;
+  bool effects;  // shadows and reflections as mujoco-record
+  bool msaa;     // the model's off-screen multisampling (4x) as mujoco-record
+  bool pipelined;
+};
+constexpr Variant kVariants[] = {
+    {"same_effects_pipelined", true, true, true},
+    {"same_effects_sync", true, true, false},
+    {"no_msaa_pipelined", true, false, true},  // shadows and reflections kept
+    {"fast_pipelined", false, false, true},    // no shadows, no reflections, no MSAA
+};
+
+// runs a trial of the model until `frames` frames are written; returns the capture loop time
+double RunTeletwin(const std::string& model_path, int width, int height, int64_t frames, const Variant& v,
+                   teletwin::render::RenderInfo* info) {
+  auto m = teletwin::LoadModel(model_path);
+  auto d = teletwin::MakeData(m.get());
+  VideoOptions o;
+  o.path = (WorkDir() / "trial.mp4").string();
+  o.width = width;
+  o.height = height;
+  o.fps = kFps;
+  o.camera = CameraSpec::ModelDefault();
+  o.pipelined = v.pipelined;
+  o.shadows = v.effects;
+  o.reflections = v.effects;
+  if (!v.msaa) o.multisamples = 0;
+  TrialVideo video(m.get(), o);
+  mj_forward(m.get(), d.get());
+  const auto t0 = std::chrono::steady_clock::now();
+  int64_t written = video.MaybeCapture(*d, d->time);
+  while (written < frames) {
+    mj_step(m.get(), d.get());
+    written += video.MaybeCapture(*d, d->time);
+  }
+  video.Close();  // the encoder queue drains inside the timed region
+  const auto t1 = std::chrono::steady_clock::now();
+  *info = video.Info();
+  fs::remove(o.path);
+  return Seconds(t0, t1);
+}
+
+std::map<std::string, double> g_fps;  // "name/WxH" -> steady-state frames per second
+std::map<int, int64_t> g_frames;      // width -> frames mujoco-record wrote
+std::string g_gl_renderer;
+
+void BM_MujocoRecord(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  const std::string model = SizedModel(w, h);
+  const int n = FrameCount();
+  for (auto _ : state) {
+    // durations for n and n/4 frames at mujoco-record's rule (a frame every ceil(1/fps/dt)+ ticks)
+    const RecordRun longer = RunMujocoRecord(model, n / static_cast<double>(kFps) * 1.05, w, h);
+    const RecordRun shorter = RunMujocoRecord(model, n / 4.0 / kFps * 1.05, w, h);
+    if (longer.frames == 0 || shorter.frames == 0 || longer.frames <= shorter.frames) {
+      state.SkipWithError("mujoco-record under xvfb-run failed (is xvfb / libmujoco-samples installed?)");
+      return;
+    }
+    const double rate = (longer.frames - shorter.frames) / (longer.seconds - shorter.seconds);
+    state.SetIterationTime(longer.seconds - shorter.seconds);
+    state.counters["fps"] = rate;
+    state.counters["frames"] = static_cast<double>(longer.frames);
+    state.counters["end_to_end_fps"] = longer.frames / longer.seconds;
+    g_fps["mujoco-record/" + std::to_string(w)] = rate;
+    g_frames[w] = longer.frames;
+    g_frames[-w] = shorter.frames;
+  }
+}
+
+void BM_Teletwin(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  const Variant& v = kVariants[state.range(2)];
+  const std::string model = SizedModel(w, h);
+  // the same frame counts as mujoco-record when it ran, else n and n/4
+  const int64_t n_long = g_frames.count(w) ? g_frames[w] : FrameCount();
+  const int64_t n_short = g_frames.count(-w) ? g_frames[-w] : FrameCount() / 4;
+  for (auto _ : state) {
+    teletwin::render::RenderInfo info;
+    const double t_long = RunTeletwin(model, w, h, n_long, v, &info);
+    const double t_short = RunTeletwin(model, w, h, n_short, v, &info);
+    const double rate = (n_long - n_short) / (t_long - t_short);
+    state.SetIterationTime(t_long - t_short);
+    state.counters["fps"] = rate;
+    state.counters["frames"] = static_cast<double>(n_long);
+    state.counters["loop_fps"] = n_long / t_long;
+    g_fps[std::string(v.name) + "/" + std::to_string(w)] = rate;
+    g_gl_renderer = info.gl.renderer;
+  }
+}
+
+// mujoco-record first, so teletwin can match its frame counts
+BENCHMARK(BM_MujocoRecord)->Args({640, 480})->Args({1280, 720})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Teletwin)
+    ->ArgsProduct({{640}, {480}, {0, 1, 2, 3}})
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2, 3}})
+    ->ArgNames({"w", "h", "variant"})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::printf("\nmodel %s, %d fps video, GL renderer: %s\n", kModel, kFps, g_gl_renderer.c_str());
+  std::printf("variants: 0 = %s, 1 = %s, 2 = %s (MSAA off), 3 = %s (shadows, reflections, MSAA off)\n",
+              kVariants[0].name, kVariants[1].name, kVariants[2].name, kVariants[3].name);
+  for (int w : {640, 1280}) {
+    const auto base = g_fps.find("mujoco-record/" + std::to_string(w));
+    if (base == g_fps.end()) continue;
+    std::printf("%4d px wide: mujoco-record %.2f fps (%lld frames)\n", w, base->second,
+                static_cast<long long>(g_frames[w]));
+    for (const auto& v : kVariants) {
+      const auto it = g_fps.find(std::string(v.name) + "/" + std::to_string(w));
+      if (it == g_fps.end()) continue;
+      std::printf("      teletwin %-24s %.2f fps  ratio %.2fx (goal >= 1.5x)\n", v.name, it->second,
+                  it->second / base->second);
+    }
+  }
+  std::error_code ec;
+  fs::remove_all(WorkDir(), ec);
+  return 0;
+}
