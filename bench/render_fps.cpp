@@ -99,12 +99,14 @@ struct Variant {
   bool effects;  // shadows and reflections as mujoco-record
   bool msaa;     // the model's off-screen multisampling (4x) as mujoco-record
   bool pipelined;
+  int shadow_size = -1;  // -1: the model's (4096 for the humanoid, as mujoco-record)
 };
 constexpr Variant kVariants[] = {
     {"same_effects_pipelined", true, true, true},
     {"same_effects_sync", true, true, false},
     {"no_msaa_pipelined", true, false, true},  // shadows and reflections kept
     {"fast_pipelined", false, false, true},    // no shadows, no reflections, no MSAA
+    {"shadow1024_pipelined", true, true, true, 1024},  // all effects, 1024^2 shadow maps
 };
 
 // runs a trial of the model until `frames` frames are written; returns the capture loop time
@@ -122,6 +124,7 @@ double RunTeletwin(const std::string& model_path, int width, int height, int64_t
   o.shadows = v.effects;
   o.reflections = v.effects;
   if (!v.msaa) o.multisamples = 0;
+  o.shadow_size = v.shadow_size;
   TrialVideo video(m.get(), o);
   mj_forward(m.get(), d.get());
   const auto t0 = std::chrono::steady_clock::now();
@@ -188,8 +191,8 @@ void BM_Teletwin(benchmark::State& state) {
 // mujoco-record first, so teletwin can match its frame counts
 BENCHMARK(BM_MujocoRecord)->Args({640, 480})->Args({1280, 720})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Teletwin)
-    ->ArgsProduct({{640}, {480}, {0, 1, 2, 3}})
-    ->ArgsProduct({{1280}, {720}, {0, 1, 2, 3}})
+    ->ArgsProduct({{640}, {480}, {0, 1, 2, 3, 4}})
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2, 3, 4}})
     ->ArgNames({"w", "h", "variant"})
     ->Iterations(1)
     ->UseManualTime()
@@ -202,8 +205,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   std::printf("\nmodel %s, %d fps video, GL renderer: %s\n", kModel, kFps, g_gl_renderer.c_str());
-  std::printf("variants: 0 = %s, 1 = %s, 2 = %s (MSAA off), 3 = %s (shadows, reflections, MSAA off)\n",
-              kVariants[0].name, kVariants[1].name, kVariants[2].name, kVariants[3].name);
+  std::printf("variants: 0 = %s, 1 = %s, 2 = %s (MSAA off), 3 = %s (shadows, reflections, MSAA off), 4 = %s\n",
+              kVariants[0].name, kVariants[1].name, kVariants[2].name, kVariants[3].name, kVariants[4].name);
   for (int w : {640, 1280}) {
     const auto base = g_fps.find("mujoco-record/" + std::to_string(w));
     if (base == g_fps.end()) continue;

@@ -44,6 +44,7 @@ Renderer::Renderer(const mjModel* m, const RenderOptions& options) : m_(m), opti
     sized->vis.global.offwidth = options.width;
     sized->vis.global.offheight = options.height;
     if (options.multisamples >= 0) sized->vis.quality.offsamples = options.multisamples;
+    if (options.shadow_size > 0) sized->vis.quality.shadowsize = options.shadow_size;
     mjr_makeContext(sized.get(), &con_, mjFONTSCALE_100);
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);

@@ -24,6 +24,7 @@ struct RenderOptions {
   bool reflections = true;   // mjRND_REFLECTION
   bool skybox = true;        // mjRND_SKYBOX
   int multisamples = -1;     // MSAA samples of the off-screen buffer; -1: the model's offsamples
+  int shadow_size = -1;      // shadow map size, pixels; -1: the model's vis.quality.shadowsize
   int max_geom = 4000;       // mjvScene capacity: model geoms + ghosts + overlay primitives
   OsmesaCreateFn create_context;  // empty: CreateDefaultOsmesaContext()
 };

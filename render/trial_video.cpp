@@ -14,6 +14,7 @@ RenderOptions ToRenderOptions(const VideoOptions& o) {
   r.shadows = o.shadows;
   r.reflections = o.reflections;
   r.multisamples = o.multisamples;
+  r.shadow_size = o.shadow_size;
   return r;
 }
 

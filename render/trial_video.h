@@ -27,6 +27,7 @@ struct VideoOptions {
   bool shadows = true;                       // mjRND_SHADOW
   bool reflections = true;                   // mjRND_REFLECTION
   int multisamples = -1;                     // -1: the model's offsamples
+  int shadow_size = -1;                      // shadow map pixels; -1: the model's shadowsize
   bool time_stamp = true;                    // "t = 1.234 s" in the top-left corner
   int crf = 23;                              // x264 quality
   std::string preset = "veryfast";           // x264 preset
