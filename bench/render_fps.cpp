@@ -2,8 +2,10 @@
 // at 640x480 and 1280x720, against MuJoCo's own `mujoco-record` sample (GLFW under Xvfb, raw RGB
 // output) on the same model, resolution and frame count, measured in the same run.
 //
-// Both sides are timed in steady state: each runs twice, with N and N/4 frames, and the rate is
-// (N - N/4) / (t_N - t_N/4), so start-up (Xvfb, GLFW, model compile, GL context) cancels out.
+// mujoco-record's start-up (Xvfb, GLFW, model compile) is removed by running it with N and N/4
+// frames: rate = (N - N/4) / (t_N - t_N/4). teletwin's capture loop is timed directly (context and
+// encoder set up before the clock starts; the encoder queue drains inside it). On a shared
+// machine every figure is the best of TELETWIN_BENCH_REPS runs (default 3).
 // mujoco-record always reads depth back too and writes 3 bytes per pixel to disk; teletwin
 // encodes H.264 instead. Its frame rule differs (a frame when more than 1/fps has passed), so
 // teletwin is run until it has produced exactly the frame count mujoco-record wrote.
@@ -34,6 +36,11 @@ using teletwin::render::VideoOptions;
 
 constexpr const char* kModel = "/usr/share/mujoco/model/humanoid/humanoid.xml";
 constexpr int kFps = 30;
+
+int Repetitions() {
+  const char* env = std::getenv("TELETWIN_BENCH_REPS");
+  return env ? std::max(1, std::atoi(env)) : 3;
+}
 
 int FrameCount() {
   const char* env = std::getenv("TELETWIN_BENCH_FRAMES");
@@ -150,11 +157,16 @@ void BM_MujocoRecord(benchmark::State& state) {
   const int n = FrameCount();
   for (auto _ : state) {
     // durations for n and n/4 frames at mujoco-record's rule (a frame every ceil(1/fps/dt)+ ticks)
-    const RecordRun longer = RunMujocoRecord(model, n / static_cast<double>(kFps) * 1.05, w, h);
-    const RecordRun shorter = RunMujocoRecord(model, n / 4.0 / kFps * 1.05, w, h);
-    if (longer.frames == 0 || shorter.frames == 0 || longer.frames <= shorter.frames) {
-      state.SkipWithError("mujoco-record under xvfb-run failed (is xvfb / libmujoco-samples installed?)");
-      return;
+    RecordRun longer, shorter;
+    for (int r = 0; r < Repetitions(); ++r) {
+      const RecordRun l = RunMujocoRecord(model, n / static_cast<double>(kFps) * 1.05, w, h);
+      const RecordRun s = RunMujocoRecord(model, n / 4.0 / kFps * 1.05, w, h);
+      if (l.frames == 0 || s.frames == 0 || l.frames <= s.frames) {
+        state.SkipWithError("mujoco-record under xvfb-run failed (is xvfb / libmujoco-samples installed?)");
+        return;
+      }
+      if (r == 0 || l.seconds < longer.seconds) longer = l;
+      if (r == 0 || s.seconds < shorter.seconds) shorter = s;
     }
     const double rate = (longer.frames - shorter.frames) / (longer.seconds - shorter.seconds);
     state.SetIterationTime(longer.seconds - shorter.seconds);
@@ -163,7 +175,6 @@ void BM_MujocoRecord(benchmark::State& state) {
     state.counters["end_to_end_fps"] = longer.frames / longer.seconds;
     g_fps["mujoco-record/" + std::to_string(w)] = rate;
     g_frames[w] = longer.frames;
-    g_frames[-w] = shorter.frames;
   }
 }
 
@@ -171,18 +182,19 @@ void BM_Teletwin(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
   const Variant& v = kVariants[state.range(2)];
   const std::string model = SizedModel(w, h);
-  // the same frame counts as mujoco-record when it ran, else n and n/4
-  const int64_t n_long = g_frames.count(w) ? g_frames[w] : FrameCount();
-  const int64_t n_short = g_frames.count(-w) ? g_frames[-w] : FrameCount() / 4;
+  // the frame count mujoco-record wrote when it ran, else n
+  const int64_t n = g_frames.count(w) ? g_frames[w] : FrameCount();
   for (auto _ : state) {
     teletwin::render::RenderInfo info;
-    const double t_long = RunTeletwin(model, w, h, n_long, v, &info);
-    const double t_short = RunTeletwin(model, w, h, n_short, v, &info);
-    const double rate = (n_long - n_short) / (t_long - t_short);
-    state.SetIterationTime(t_long - t_short);
+    double best = 0;
+    for (int r = 0; r < Repetitions(); ++r) {
+      const double t = RunTeletwin(model, w, h, n, v, &info);
+      if (r == 0 || t < best) best = t;
+    }
+    const double rate = n / best;
+    state.SetIterationTime(best);
     state.counters["fps"] = rate;
-    state.counters["frames"] = static_cast<double>(n_long);
-    state.counters["loop_fps"] = n_long / t_long;
+    state.counters["frames"] = static_cast<double>(n);
     g_fps[std::string(v.name) + "/" + std::to_string(w)] = rate;
     g_gl_renderer = info.gl.renderer;
   }

@@ -45,7 +45,14 @@ Renderer::Renderer(const mjModel* m, const RenderOptions& options) : m_(m), opti
     sized->vis.global.offheight = options.height;
     if (options.multisamples >= 0) sized->vis.quality.offsamples = options.multisamples;
     if (options.shadow_size > 0) sized->vis.quality.shadowsize = options.shadow_size;
-    mjr_makeContext(sized.get(), &con_, mjFONTSCALE_100);
+    try {
+      mjr_makeContext(sized.get(), &con_, mjFONTSCALE_100);
+    } catch (...) {
+      // MuJoCo's error (e.g. "could not allocate offscreen framebuffer") as MujocoError
+      mjr_freeContext(&con_);
+      mjv_freeScene(&scn_);
+      throw;
+    }
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   if (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth != options.width ||
