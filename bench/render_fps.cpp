@@ -114,6 +114,7 @@ constexpr Variant kVariants[] = {
     {"no_msaa_pipelined", true, false, true},  // shadows and reflections kept
     {"fast_pipelined", false, false, true},    // no shadows, no reflections, no MSAA
     {"shadow1024_pipelined", true, true, true, 1024},  // all effects, 1024^2 shadow maps
+    {"fast_sync", false, false, false},
 };
 
 // runs a trial of the model until `frames` frames are written; returns the capture loop time
@@ -203,8 +204,8 @@ void BM_Teletwin(benchmark::State& state) {
 // mujoco-record first, so teletwin can match its frame counts
 BENCHMARK(BM_MujocoRecord)->Args({640, 480})->Args({1280, 720})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Teletwin)
-    ->ArgsProduct({{640}, {480}, {0, 1, 2, 3, 4}})
-    ->ArgsProduct({{1280}, {720}, {0, 1, 2, 3, 4}})
+    ->ArgsProduct({{640}, {480}, {0, 1, 2, 3, 4, 5}})
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2, 3, 4, 5}})
     ->ArgNames({"w", "h", "variant"})
     ->Iterations(1)
     ->UseManualTime()
@@ -217,8 +218,9 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   std::printf("\nmodel %s, %d fps video, GL renderer: %s\n", kModel, kFps, g_gl_renderer.c_str());
-  std::printf("variants: 0 = %s, 1 = %s, 2 = %s (MSAA off), 3 = %s (shadows, reflections, MSAA off), 4 = %s\n",
-              kVariants[0].name, kVariants[1].name, kVariants[2].name, kVariants[3].name, kVariants[4].name);
+  std::printf("variants: 0 = %s, 1 = %s, 2 = %s (MSAA off), 3 = %s (shadows, reflections, MSAA off), 4 = %s, 5 = %s\n",
+              kVariants[0].name, kVariants[1].name, kVariants[2].name, kVariants[3].name, kVariants[4].name,
+              kVariants[5].name);
   for (int w : {640, 1280}) {
     const auto base = g_fps.find("mujoco-record/" + std::to_string(w));
     if (base == g_fps.end()) continue;

@@ -31,7 +31,9 @@ struct VideoOptions {
   bool time_stamp = true;                    // "t = 1.234 s" in the top-left corner
   int crf = 23;                              // x264 quality
   std::string preset = "veryfast";           // x264 preset
-  bool pipelined = true;                     // encode on a second thread
+  // encode on a second thread; off by default because on 2 cores the encoder thread steals CPU
+  // from llvmpipe's rasteriser threads and was slower (bench_render_fps, docs/RENDERING.md)
+  bool pipelined = false;
 };
 
 // what a result file records about a video
