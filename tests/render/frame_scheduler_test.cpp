@@ -58,7 +58,9 @@ TEST(FrameSchedulerTest, RandomRatesMatchTheClosedForm) {
           << "fps " << fps << " dt " << dt << " frame " << k;
       const double t_k = k / fps;
       EXPECT_GE(ticks[k] * dt, t_k - kTickTolerance * dt);
-      if (ticks[k] > 0) EXPECT_LT((ticks[k] - 1) * dt, t_k);
+      if (ticks[k] > 0) {
+        EXPECT_LT((ticks[k] - 1) * dt, t_k);
+      }
     }
     // frame count: all k with k / fps <= n_ticks * dt
     const auto expected = static_cast<size_t>(std::floor(n_ticks * dt * fps + 1e-6)) + 1;
