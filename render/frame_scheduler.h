@@ -25,6 +25,9 @@ class FrameScheduler {
   // timestep is longer than the frame period); advances the frame counter by that number
   int FramesDue(double sim_time_s);
 
+  // whether FramesDue(sim_time_s) would return at least one frame (does not advance)
+  bool Due(double sim_time_s) const { return FrameTime(next_frame_) <= sim_time_s + kTickTolerance * timestep_s_; }
+
   // frames emitted so far (index of the next frame)
   int64_t frames_emitted() const { return next_frame_; }
   // time t_k = k / fps of frame k, s

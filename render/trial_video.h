@@ -63,6 +63,10 @@ class TrialVideo {
   // renders and queues the frames due at sim_time_s (see frame_scheduler.h for the rule);
   // returns how many frames were written (0 on most ticks)
   int MaybeCapture(const mjData& d, double sim_time_s, const OverlayList& overlays = {});
+  // the camera of the next frames (e.g. the operator's moving viewpoint)
+  void SetCamera(const CameraSpec& camera) { options_.camera = camera; }
+  // whether a frame is due at sim_time_s (lets the caller skip preparing overlays otherwise)
+  bool FrameDue(double sim_time_s) const { return !info_.closed && scheduler_.Due(sim_time_s); }
   // figures for the result file
   RenderInfo Info() const;
   // finishes the file (atomic rename); rethrows an encoder error

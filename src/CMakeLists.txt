@@ -16,6 +16,8 @@ teletwin_layer(devices devices teletwin::core yaml-cpp)
 # importer: URDF + meshes -> MJCF
 teletwin_layer(importer importer teletwin::twin urdfdom::urdfdom_model assimp::assimp)
 # plugins: interaction methods wired into the loop
-teletwin_layer(plugins plugins teletwin::twin teletwin::robots teletwin::devices)
+# (plugins draw their own overlays, so they see render/overlay.h; teletwin::render is defined in
+# render/, after this folder, and resolved when CMake generates)
+teletwin_layer(plugins plugins teletwin::twin teletwin::robots teletwin::devices teletwin::render)
 # scenario: YAML -> composed trial, tasks, metrics, runner, experiments
 teletwin_layer(scenario scenario teletwin::plugins yaml-cpp nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "args.h"
+#include "video_args.h"
 #include "command.h"
 #include "scenario/atomic_file.h"
 #include "scenario/trial.h"
@@ -28,13 +29,23 @@ void PrintSummary(const TrialResult& r, const std::string& path) {
   if (!r.success) std::printf("    %s\n", r.failure.c_str());
 }
 
-int RunRun(const std::vector<std::string>& argv) {
-  Args a(argv, {"--out", "--seed"}, {}, {"--set"});
+std::set<std::string> Union(std::set<std::string> a, const std::set<std::string>& b) {
+  a.insert(b.begin(), b.end());
+  return a;
+}
+
+int RunRun(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = args;
+  const std::vector<StillRequest> stills = TakeFrames(argv);
+  Args a(argv, Union({"--out", "--seed"}, VideoValueOptions()), {}, {"--set", "--camera"});
   if (a.Positional().size() != 1) throw UsageError("expected one SCENARIO file");
   const std::string file = a.Positional()[0];
   ScenarioConfig config = LoadScenario(UserPath(file), Overrides(a));
+  ApplyVideoArgs(a, config.video);
   const std::string out = a.ValueOr("--out", "results/" + config.name);
   Trial trial(config);
+  const std::string video = a.ValueOr("--video", "");
+  if (!video.empty() || !stills.empty()) trial.EnableVideo(video, stills);
   TrialResult r = trial.Run();
   const std::string path = WriteOutputs(trial, r, out);
   PrintSummary(r, path);
@@ -56,6 +67,8 @@ int RunSuite(const std::vector<std::string>& argv) {
     if (!config.suite_default) continue;
     ++ran;
     Trial trial(config);
+    // one trial per seed system comes with a video (`video: {in_suite: true}`)
+    if (config.video.in_suite) trial.EnableVideo((fs::path(out) / config.name / "video.mp4").string());
     TrialResult r = trial.Run();
     const std::string path = WriteOutputs(trial, r, (fs::path(out) / config.name).string());
     PrintSummary(r, path);
@@ -69,7 +82,9 @@ int RunSuite(const std::vector<std::string>& argv) {
 }
 
 const CommandRegistrar kRun({"run", "run one scenario headless; writes DIR/result.json and DIR/trajectory.csv",
-                             "teletwin run SCENARIO [--out DIR] [--seed N] [--set key=value ...]", RunRun});
+                             "teletwin run SCENARIO [--out DIR] [--seed N] [--set key=value ...] [--video FILE.mp4] [--camera NAME ...]\n"
+                             "             [--size WxH] [--fps N] [--quality fast|full] [--frame T FILE.png ...]",
+                             RunRun});
 const CommandRegistrar kSuite({"suite", "run every scenario marked `default: true`; results in DIR (results/suite)",
                                "teletwin suite [--out DIR] [--seed N] [--set key=value ...]", RunSuite});
 

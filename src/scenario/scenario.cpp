@@ -147,6 +147,33 @@ ScenarioConfig LoadScenario(const std::string& path, const std::vector<std::stri
     }
   }
 
+  if (auto video = map.Map("video")) {
+    VideoSettings& v = s.video;
+    const YAML::Node cams = video->Raw("cameras");
+    if (cams.IsDefined()) {
+      if (!cams.IsSequence() || cams.size() == 0)
+        video->Fail("cameras", "expected a list of camera names, got '" + NodeText(cams) + "'");
+      v.cameras.clear();
+      for (const auto& c : cams) {
+        if (!c.IsScalar()) video->Fail("cameras", "camera names are strings, got '" + NodeText(c) + "'");
+        v.cameras.push_back(c.Scalar());
+      }
+    }
+    std::vector<double> size;
+    video->Numbers("size", size, 2, 16, 7680);
+    if (!size.empty()) {
+      v.width = static_cast<int>(size[0]);
+      v.height = static_cast<int>(size[1]);
+      if (v.width != size[0] || v.height != size[1] || v.width % 2 || v.height % 2)
+        video->Fail("size", "expected two even whole numbers of pixels, got '" + NodeText(root["video"]["size"]) + "'");
+    }
+    long long fps = v.fps;
+    video->Integer("fps", fps, 1, 240);
+    v.fps = static_cast<int>(fps);
+    video->Choice("quality", v.quality, {"fast", "full"});
+    video->Bool("in_suite", v.in_suite);
+    video->Finish();
+  }
   if (auto checks = map.Map("checks")) {
     for (const auto& kv : root["checks"]) {
       const std::string metric = kv.first.Scalar();

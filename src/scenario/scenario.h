@@ -30,6 +30,16 @@ struct MetricCheck {
   std::optional<double> min, max;
 };
 
+// what to render (scenario key `video`, command-line --camera/--size/--fps)
+struct VideoSettings {
+  std::vector<std::string> cameras{"default"};  // "default", a model camera, "track:BODY", "operator"
+  int width = 640;
+  int height = 480;
+  int fps = 30;
+  std::string quality = "fast";  // "fast": no MSAA, 1024 px shadows; "full": the model's own effects
+  bool in_suite = false;         // `teletwin suite` writes DIR/<scenario>/video.mp4
+};
+
 struct ScenarioConfig {
   std::string file;          // the scenario file (for messages)
   std::string name;          // defaults to the file's stem
@@ -49,6 +59,7 @@ struct ScenarioConfig {
   std::map<std::string, MetricCheck> checks;
   std::string expect_termination = "done";  // "done", "duration", or "any" (not failed/unstable)
   double trajectory_rate_hz = 100;          // trajectory log rate (rounded to whole ticks)
+  VideoSettings video;                      // `video:` (used with --video, --frame, or in_suite)
   YamlSource source;           // for plugin factories' messages
 };
 

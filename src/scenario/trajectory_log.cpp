@@ -23,15 +23,18 @@ void TrajectoryRecorder::Sample(const mjData* d) {
   data_.insert(data_.end(), d->ctrl, d->ctrl + m_->nu);
 }
 
-void TrajectoryRecorder::Start(TickContext& ctx) { Sample(ctx.d); }
+void TrajectoryRecorder::Start(TickContext& ctx) { SampleNow(ctx.d); }
 
-void TrajectoryRecorder::End(TickContext& ctx) {
-  if (data_.empty() || data_[data_.size() - stride_] != ctx.d->time) Sample(ctx.d);
-}
+void TrajectoryRecorder::End(TickContext& ctx) { SampleNow(ctx.d); }
 
 PluginStatus TrajectoryRecorder::AfterStep(TickContext& ctx) {
-  Sample(ctx.d);
+  SampleNow(ctx.d);
   return PluginStatus::kContinue;
+}
+
+void TrajectoryRecorder::SampleNow(const mjData* d) {
+  if (!data_.empty() && data_[data_.size() - stride_] == d->time) return;
+  Sample(d);
 }
 
 void TrajectoryRecorder::ReportMetrics(std::map<std::string, double>& metrics) const {

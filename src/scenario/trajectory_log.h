@@ -24,6 +24,8 @@ class TrajectoryRecorder : public Plugin {
   void End(TickContext& ctx) override;
   void ReportMetrics(std::map<std::string, double>& metrics) const override;
 
+  // samples d now unless the last sample has its time (a video frame's state must be logged)
+  void SampleNow(const mjData* d);
   // the CSV text, header included; model_file and scenario name go into the header
   std::string ToCsv(const std::string& model_file, const std::string& scenario) const;
   size_t Samples() const { return data_.size() / stride_; }

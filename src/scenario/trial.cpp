@@ -120,6 +120,14 @@ Trial::Trial(ScenarioConfig config) : config_(std::move(config)) {
 
 Trial::~Trial() = default;
 
+void Trial::EnableVideo(const std::string& video_path, std::vector<StillRequest> stills) {
+  std::vector<Plugin*> plugins;
+  for (const auto& p : plugins_) plugins.push_back(p.get());
+  video_ = std::make_unique<VideoCapture>(model_.get(), config_.video, video_path, std::move(stills), OverlaySources(plugins),
+                                          FirstViewpointSource(plugins), recorder_.get(), config_.name);
+  loop_->Add(video_.get());
+}
+
 TrialResult Trial::Run() {
   const ScenarioConfig& c = config_;
   TrialResult r;
@@ -162,6 +170,7 @@ TrialResult Trial::Run() {
   r.events_dropped = events_.Dropped();
   r.info["teletwin_version"] = TELETWIN_VERSION;
   r.info["mujoco_version"] = MujocoVersion();
+  if (video_) r.render = video_->Info();
   return r;
 }
 
@@ -192,6 +201,7 @@ std::string ResultJson(const TrialResult& r) {
   j["events_dropped"] = r.events_dropped;
   for (const auto& [k, v] : r.info) j[k] = v;
   j["trajectory_log"] = "trajectory.csv";
+  if (!r.render.is_null()) j["render"] = r.render;
   return j.dump(2) + "\n";
 }
 
@@ -200,6 +210,8 @@ std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::st
   // the trajectory first: a result.json always points at a complete log
   WriteFileAtomically((fs::path(dir) / "trajectory.csv").string(),
                       trial.Recorder().ToCsv(trial.Config().scene, trial.Config().name));
+  if (trial.Video())
+    WriteFileAtomically((fs::path(dir) / "overlays.jsonl").string(), trial.Video()->OverlayLog());
   if (trial.Operator() && !trial.Operator()->Frames().empty())
     WriteFileAtomically((fs::path(dir) / "operator.csv").string(), OperatorFramesToCsv(trial.Operator()->Frames()));
   const std::string path = (fs::path(dir) / "result.json").string();

@@ -15,6 +15,7 @@
 #include "robots/twin_robot.h"
 #include "scenario/scenario.h"
 #include "scenario/trajectory_log.h"
+#include "scenario/video_capture.h"
 #include "twin/mujoco_model.h"
 #include "twin/multi_rate_loop.h"
 
@@ -73,7 +74,8 @@ struct TrialResult {
   std::vector<CheckResult> checks;
   std::vector<Event> events;
   size_t events_dropped = 0;
-  std::map<std::string, std::string> info;  // versions, renderer, etc.
+  std::map<std::string, std::string> info;  // versions, etc.
+  nlohmann::json render;                     // videos and stills: files, GL renderer, encoder (null without)
 };
 
 class Trial {
@@ -91,8 +93,12 @@ class Trial {
   EventLog& Events() { return events_; }
   // the operator input the plugins saw (empty without an operator)
   const RecordingOperator* Operator() const { return operator_.get(); }
-  // adds an observer plugin (e.g. a video recorder) before Run()
+  // adds an observer plugin before Run()
   void AddObserver(Plugin* p) { loop_->Add(p); }
+  // renders the trial with the scenario's video settings: a video to video_path (may be empty)
+  // and stills; call before Run(). Throws ConfigError for a bad camera or size.
+  void EnableVideo(const std::string& video_path, std::vector<StillRequest> stills = {});
+  const VideoCapture* Video() const { return video_.get(); }
 
  private:
   ScenarioConfig config_;
@@ -106,12 +112,13 @@ class Trial {
   std::vector<std::unique_ptr<teletwin::Plugin>> plugins_;
   std::unique_ptr<TrajectoryRecorder> recorder_;
   std::unique_ptr<MultiRateLoop> loop_;
+  std::unique_ptr<VideoCapture> video_;
 };
 
 // result.json text (keys sorted, numbers round-trip exact, no wall-clock time)
 std::string ResultJson(const TrialResult& r);
-// writes DIR/result.json, DIR/trajectory.csv and (with an operator) DIR/operator.csv atomically;
-// returns the result path
+// writes DIR/result.json, DIR/trajectory.csv, (with an operator) DIR/operator.csv and (with a
+// video) DIR/overlays.jsonl atomically; returns the result path
 std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::string& dir);
 
 }  // namespace teletwin

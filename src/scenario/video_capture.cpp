@@ -1,0 +1,237 @@
+#include "scenario/video_capture.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "render/png_writer.h"
+#include "scenario/overlay_json.h"
+#include "scenario/scenario.h"
+#include "scenario/yaml_reader.h"
+
+namespace teletwin {
+namespace fs = std::filesystem;
+using render::CameraSpec;
+
+std::string CameraFilePath(const std::string& path, const std::string& camera, bool first) {
+  if (first) return path;
+  std::string tag = camera;
+  for (char& c : tag)
+    if (c == ':' || c == '/') c = '-';
+  const fs::path p(path);
+  return (p.parent_path() / (p.stem().string() + "_" + tag + p.extension().string())).string();
+}
+
+FrameRenderer::FrameRenderer(const mjModel* m, VideoSettings settings, std::string video_path,
+                             std::vector<StillRequest> stills)
+    : m_(m), settings_(std::move(settings)), video_path_(std::move(video_path)), stills_(std::move(stills)),
+      still_done_(stills_.size(), false), scratch_(MakeData(m)) {
+  if (settings_.cameras.empty()) throw ConfigError("video: no camera given");
+  // every camera name must mean something in this model
+  for (const auto& c : settings_.cameras) {
+    if (c == "default" || c == "operator") continue;
+    if (c.rfind("track:", 0) == 0) {
+      if (mj_name2id(m, mjOBJ_BODY, c.substr(6).c_str()) < 0)
+        throw ConfigError("video camera '" + c + "': the model has no body '" + c.substr(6) + "'");
+      continue;
+    }
+    if (mj_name2id(m, mjOBJ_CAMERA, c.c_str()) < 0) {
+      std::string known = "default, operator, track:BODY";
+      for (int i = 0; i < m->ncam; ++i) known += std::string(", ") + mj_id2name(m, mjOBJ_CAMERA, i);
+      throw ConfigError("video camera '" + c + "' is not a camera of the model (known: " + known + ")");
+    }
+  }
+  if (settings_.width % 2 || settings_.height % 2 || settings_.width < 16 || settings_.height < 16)
+    throw ConfigError("video size " + std::to_string(settings_.width) + "x" + std::to_string(settings_.height) +
+                      " must be even and at least 16x16 (H.264 yuv420p)");
+  // output folders are created, as `--out` does for results
+  for (const std::string& f : {video_path_}) 
+    if (!f.empty() && fs::path(f).has_parent_path()) fs::create_directories(fs::path(f).parent_path());
+  for (const auto& st : stills_)
+    if (fs::path(st.path).has_parent_path()) fs::create_directories(fs::path(st.path).parent_path());
+  if (!video_path_.empty()) {
+    for (size_t i = 0; i < settings_.cameras.size(); ++i) {
+      render::VideoOptions o;
+      o.path = CameraFilePath(video_path_, settings_.cameras[i], i == 0);
+      o.width = settings_.width;
+      o.height = settings_.height;
+      o.fps = settings_.fps;
+      const render::RenderOptions ro = Options();
+      o.multisamples = ro.multisamples;
+      o.shadow_size = ro.shadow_size;
+      o.camera = CameraSpec::ModelDefault();  // replaced per frame through Capture's camera
+      videos_.push_back(std::make_unique<render::TrialVideo>(m, o));
+    }
+  }
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+render::RenderOptions FrameRenderer::Options() const {
+  render::RenderOptions o;
+  o.width = settings_.width;
+  o.height = settings_.height;
+  if (settings_.quality == "fast") {
+    // software GL spends nearly all its time on MSAA and 4096 px shadow maps (docs/RENDERING.md)
+    o.multisamples = 0;
+    o.shadow_size = 1024;
+  }
+  return o;
+}
+
+bool FrameRenderer::Due(double t_s) const {
+  for (const auto& v : videos_)
+    if (v->FrameDue(t_s)) return true;
+  for (size_t i = 0; i < stills_.size(); ++i)
+    if (!still_done_[i] && t_s + 1e-9 >= stills_[i].time_s) return true;
+  return false;
+}
+
+CameraSpec FrameRenderer::Resolve(const std::string& c, const std::optional<CameraSpec>& viewpoint) const {
+  if (c == "default") return CameraSpec::ModelDefault();
+  if (c == "operator") return viewpoint ? *viewpoint : CameraSpec::ModelDefault();
+  if (c.rfind("track:", 0) == 0) return CameraSpec::Tracking(c.substr(6), 1.5, 135 * kDegToRad, -25 * kDegToRad);
+  return CameraSpec::Fixed(c);
+}
+
+void FrameRenderer::Capture(const double* qpos, double t_s, const render::OverlayList& overlays,
+                            const std::optional<CameraSpec>& viewpoint) {
+  // the frame's state from qpos alone, identical for a live and a recorded trial
+  mjData* s = scratch_.get();
+  std::copy(qpos, qpos + m_->nq, s->qpos);
+  s->time = t_s;
+  mj_fwdPosition(m_, s);
+  for (size_t i = 0; i < videos_.size(); ++i) {
+    videos_[i]->SetCamera(Resolve(settings_.cameras[i], viewpoint));
+    videos_[i]->MaybeCapture(*s, t_s, overlays);
+    if (gl_renderer_.empty()) {
+      gl_renderer_ = videos_[i]->Info().gl.renderer;
+      gl_version_ = videos_[i]->Info().gl.version;
+    }
+  }
+  for (size_t k = 0; k < stills_.size(); ++k) {
+    if (still_done_[k] || t_s + 1e-9 < stills_[k].time_s) continue;
+    still_done_[k] = true;
+    if (!still_renderer_) still_renderer_ = std::make_unique<render::Renderer>(m_, Options());
+    for (size_t i = 0; i < settings_.cameras.size(); ++i) {
+      render::Image img;
+      still_renderer_->Render(*s, Resolve(settings_.cameras[i], viewpoint), overlays, &img);
+      const std::string file = CameraFilePath(stills_[k].path, settings_.cameras[i], i == 0);
+      render::WritePng(file, img);
+      still_files_.push_back(file);
+    }
+    if (gl_renderer_.empty()) {
+      gl_renderer_ = still_renderer_->gl_info().renderer;
+      gl_version_ = still_renderer_->gl_info().version;
+    }
+  }
+}
+
+void FrameRenderer::Close() {
+  for (auto& v : videos_) v->Close();
+}
+
+nlohmann::json FrameRenderer::Info() const {
+  nlohmann::json j;
+  j["gl_renderer"] = gl_renderer_;
+  j["gl_version"] = gl_version_;
+  j["quality"] = settings_.quality;
+  j["cameras"] = settings_.cameras;
+  j["size"] = {settings_.width, settings_.height};
+  j["fps"] = settings_.fps;
+  j["videos"] = nlohmann::json::array();
+  for (size_t i = 0; i < videos_.size(); ++i) {
+    const render::RenderInfo info = videos_[i]->Info();
+    j["videos"].push_back({{"camera", settings_.cameras[i]}, {"path", info.path}, {"frames", info.frames},
+                           {"encoder", info.encoder}, {"overlay_geoms_dropped", info.overlay_geoms_dropped}});
+  }
+  j["stills"] = still_files_;
+  return j;
+}
+
+VideoCapture::VideoCapture(const mjModel* m, VideoSettings settings, std::string video_path, std::vector<StillRequest> stills,
+                           std::vector<const OverlaySource*> sources, const ViewpointSource* viewpoint,
+                           TrajectoryRecorder* recorder, std::string scenario_name)
+    : frames_(m, std::move(settings), std::move(video_path), std::move(stills)), sources_(std::move(sources)),
+      viewpoint_(viewpoint), recorder_(recorder), scenario_name_(std::move(scenario_name)) {
+  for (const auto& c : frames_.Settings().cameras)
+    if (c == "operator" && !viewpoint_)
+      throw ConfigError("video camera 'operator' needs a plugin that tracks the operator's head or headset");
+}
+
+void VideoCapture::CaptureIfDue(const mjData* d) {
+  if (!frames_.Due(d->time)) return;
+  overlays_.Clear();
+  for (const auto* s : sources_) s->AddOverlays(overlays_);
+  overlays_.texts.push_back({render::OverlayText::Corner::kTopRight, scenario_name_, {}});
+  const std::optional<CameraSpec> view = viewpoint_ ? viewpoint_->OperatorViewpoint() : std::nullopt;
+  // the trajectory log holds this frame's exact state, so `teletwin render` can redraw it
+  if (recorder_) recorder_->SampleNow(d);
+  nlohmann::json line{{"t", d->time}, {"overlays", OverlaysToJson(overlays_)}};
+  if (view) line["viewpoint"] = CameraToJson(*view);
+  log_ += line.dump() + "\n";
+  frames_.Capture(d->qpos, d->time, overlays_, view);
+}
+
+void VideoCapture::End(TickContext& ctx) {
+  CaptureIfDue(ctx.d);
+  frames_.Close();
+}
+
+std::string VideoCapture::OverlayLog() const { return log_; }
+
+std::vector<const OverlaySource*> OverlaySources(const std::vector<Plugin*>& plugins) {
+  std::vector<const OverlaySource*> out;
+  for (auto* p : plugins)
+    if (auto* s = dynamic_cast<const OverlaySource*>(p)) out.push_back(s);
+  return out;
+}
+
+const ViewpointSource* FirstViewpointSource(const std::vector<Plugin*>& plugins) {
+  for (auto* p : plugins)
+    if (auto* s = dynamic_cast<const ViewpointSource*>(p)) return s;
+  return nullptr;
+}
+
+nlohmann::json RenderTrajectory(const std::string& trajectory_csv, const VideoSettings& settings,
+                                const std::string& video_path, const std::vector<StillRequest>& stills) {
+  const TrajectoryLog log = ReadTrajectoryLog(trajectory_csv);
+  ModelPtr m = LoadModel(DataPath(log.model_file));
+  if (m->nq != log.nq)
+    throw std::runtime_error(trajectory_csv + ": the log has nq " + std::to_string(log.nq) + ", model " + log.model_file +
+                             " has " + std::to_string(m->nq));
+  // the frames' overlays and viewpoints, by time
+  std::vector<std::pair<double, nlohmann::json>> entries;
+  const fs::path overlay_file = fs::path(trajectory_csv).parent_path() / "overlays.jsonl";
+  if (fs::exists(overlay_file)) {
+    std::ifstream in(overlay_file);
+    int lineno = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++lineno;
+      if (line.empty()) continue;
+      try {
+        nlohmann::json j = nlohmann::json::parse(line);
+        entries.emplace_back(j.at("t").get<double>(), std::move(j));
+      } catch (const std::exception& e) {
+        throw std::runtime_error(overlay_file.string() + ":" + std::to_string(lineno) + ": " + e.what());
+      }
+    }
+  }
+  FrameRenderer frames(m.get(), settings, video_path, stills);
+  size_t next = 0;
+  for (size_t i = 0; i < log.time_s.size(); ++i) {
+    const double t = log.time_s[i];
+    if (!frames.Due(t)) continue;
+    render::OverlayList overlays;
+    std::optional<render::CameraSpec> view;
+    while (next < entries.size() && entries[next].first < t) ++next;
+    if (next < entries.size() && entries[next].first == t) {
+      overlays = OverlaysFromJson(entries[next].second.at("overlays"));
+      if (entries[next].second.contains("viewpoint")) view = CameraFromJson(entries[next].second.at("viewpoint"));
+    }
+    frames.Capture(log.qpos[i].data(), t, overlays, view);
+  }
+  frames.Close();
+  return frames.Info();
+}
+
+}  // namespace teletwin
