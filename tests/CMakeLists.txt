@@ -18,6 +18,7 @@ foreach(dir ${test_dirs})
     TELETWIN_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
     TELETWIN_CLI="$<TARGET_FILE:teletwin>")
   add_dependencies(tests_${suite} teletwin)
+  target_link_libraries(tests_${suite} PRIVATE PkgConfig::LIBAV)
   gtest_discover_tests(tests_${suite} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
