@@ -4,13 +4,15 @@
 
 namespace teletwin {
 
+// each seed's experiment registration, defined in its own scenario/*.cpp
+void RegisterVrPickPlaceExperiment();
+
 void RegisterBuiltinExperiments() {
   static bool done = false;
   if (done) return;
   done = true;
-  // seed experiments are added here, one line each, e.g.
-  //   RegisterExperiment(VmsPositioningExperiment());
-  ExperimentInfo VmsPositioningExperiment(); RegisterExperiment(VmsPositioningExperiment());  // scenario/vms_experiment.cpp
+  RegisterVrPickPlaceExperiment();  // seed 003 (scenario/vr_pick_place.cpp)
+  ExperimentInfo VmsPositioningExperiment(); RegisterExperiment(VmsPositioningExperiment());  // seed 000 (scenario/vms_experiment.cpp)
 }
 
 }  // namespace teletwin

@@ -19,9 +19,6 @@ double CommanderPeriod(YamlMap& p, const ScenarioConfig& s) {
 
 std::unique_ptr<Plugin> MakeJointWaypoints(const PluginSpec& spec, TrialContext& ctx) {
   YamlMap p = PluginParams(ctx.scenario, spec);
-  std::string ignored;
-  p.String("type", ignored);
-  p.String("name", ignored);
   JointWaypointsConfig c;
   c.period_s = CommanderPeriod(p, ctx.scenario);
   double tol_deg = RadToDeg(c.tolerance_rad), settle = RadToDeg(c.settle_speed_rad_s);
@@ -130,10 +127,14 @@ std::unique_ptr<OperatorDevice> MakeReplayOperator(const ScenarioConfig& s, cons
 
 }  // namespace
 
+// each seed's registration function, defined in its own scenario/*.cpp
+void RegisterVrPickPlace(Registry& registry);
+
 void RegisterBuiltins(Registry& registry) {
   registry.AddPlugin("joint_waypoints", MakeJointWaypoints);
   registry.AddOperator("scripted", MakeScriptedOperator);
   registry.AddOperator("replay", MakeReplayOperator);
+  RegisterVrPickPlace(registry);  // seed 003 (scenario/vr_pick_place.cpp)
   void RegisterVms(Registry&); RegisterVms(registry);  // seed 000 (scenario/vms_factories.cpp)
 }
 
