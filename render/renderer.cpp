@@ -185,9 +185,23 @@ int Renderer::Render(const mjData& d, const CameraSpec& camera, const OverlayLis
 
   const mjrRect viewport = {0, 0, options_.width, options_.height};
   mjr_render(viewport, &scn_, &con_);
-  for (const OverlayText& t : overlays.texts) {
-    mjr_overlay(mjFONT_NORMAL, CornerToGridPos(t.corner), viewport, t.text.c_str(),
-                t.text2.empty() ? nullptr : t.text2.c_str(), &con_);
+  // texts of one corner are stacked as lines of one block, in the order they were added
+  for (const auto corner : {OverlayText::Corner::kTopLeft, OverlayText::Corner::kTopRight, OverlayText::Corner::kBottomLeft,
+                            OverlayText::Corner::kBottomRight}) {
+    text_.clear();
+    text2_.clear();
+    for (const OverlayText& t : overlays.texts) {
+      if (t.corner != corner) continue;
+      if (!text_.empty()) {
+        text_ += '\n';
+        text2_ += '\n';
+      }
+      text_ += t.text;
+      text2_ += t.text2;
+    }
+    if (text_.empty()) continue;
+    const bool two_columns = text2_.find_first_not_of('\n') != std::string::npos;
+    mjr_overlay(mjFONT_NORMAL, CornerToGridPos(corner), viewport, text_.c_str(), two_columns ? text2_.c_str() : nullptr, &con_);
   }
   // mjr_readPixels gives rows bottom-up: read into scratch, copy rows flipped (no depth readback)
   mjr_readPixels(flip_.data(), nullptr, viewport, &con_);

@@ -73,6 +73,7 @@ class Renderer {
   mjrContext con_;
   DataPtr ghost_data_;               // scratch data for ghost configurations
   std::vector<unsigned char> flip_;  // bottom-up readback (height x width x 3)
+  std::string text_, text2_;         // one corner's stacked texts, reused from frame to frame
 };
 
 }  // namespace teletwin::render

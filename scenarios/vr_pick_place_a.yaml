@@ -16,3 +16,8 @@ plugins:
     task: a
 log:
   trajectory_rate_hz: 50
+video:                      # `teletwin suite` renders this trial: the seed's side and top cameras
+  in_suite: true
+  cameras: [side, top]
+  size: [640, 480]
+  fps: 30

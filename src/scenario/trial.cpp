@@ -124,7 +124,7 @@ void Trial::EnableVideo(const std::string& video_path, std::vector<StillRequest>
   std::vector<Plugin*> plugins;
   for (const auto& p : plugins_) plugins.push_back(p.get());
   video_ = std::make_unique<VideoCapture>(model_.get(), config_.video, video_path, std::move(stills), OverlaySources(plugins),
-                                          FirstViewpointSource(plugins), recorder_.get(), config_.name);
+                                          FirstViewpointSource(plugins), recorder_.get(), config_.name, &events_);
   loop_->Add(video_.get());
 }
 

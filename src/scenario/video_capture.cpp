@@ -150,9 +150,9 @@ nlohmann::json FrameRenderer::Info() const {
 
 VideoCapture::VideoCapture(const mjModel* m, VideoSettings settings, std::string video_path, std::vector<StillRequest> stills,
                            std::vector<const OverlaySource*> sources, const ViewpointSource* viewpoint,
-                           TrajectoryRecorder* recorder, std::string scenario_name)
+                           TrajectoryRecorder* recorder, std::string scenario_name, const EventLog* events)
     : frames_(m, std::move(settings), std::move(video_path), std::move(stills)), sources_(std::move(sources)),
-      viewpoint_(viewpoint), recorder_(recorder), scenario_name_(std::move(scenario_name)) {
+      viewpoint_(viewpoint), recorder_(recorder), scenario_name_(std::move(scenario_name)), events_(events) {
   for (const auto& c : frames_.Settings().cameras)
     if (c == "operator" && !viewpoint_)
       throw ConfigError("video camera 'operator' needs a plugin that tracks the operator's head or headset");
@@ -163,6 +163,15 @@ void VideoCapture::CaptureIfDue(const mjData* d) {
   overlays_.Clear();
   for (const auto* s : sources_) s->AddOverlays(overlays_);
   overlays_.texts.push_back({render::OverlayText::Corner::kTopRight, scenario_name_, {}});
+  // safety warnings: the latest stop or refusal the robot end recorded
+  if (events_) {
+    for (auto it = events_->Events().rbegin(); it != events_->Events().rend(); ++it) {
+      if (it->kind == "safety_stop" || it->kind == "command_refused" || it->kind == "speed_limit_exceeded") {
+        overlays_.texts.push_back({render::OverlayText::Corner::kBottomRight, "WARNING " + it->kind, it->detail});
+        break;
+      }
+    }
+  }
   const std::optional<CameraSpec> view = viewpoint_ ? viewpoint_->OperatorViewpoint() : std::nullopt;
   // the trajectory log holds this frame's exact state, so `teletwin render` can redraw it
   if (recorder_) recorder_->SampleNow(d);

@@ -69,7 +69,7 @@ class VideoCapture : public Plugin {
  public:
   VideoCapture(const mjModel* m, VideoSettings settings, std::string video_path, std::vector<StillRequest> stills,
                std::vector<const OverlaySource*> sources, const ViewpointSource* viewpoint, TrajectoryRecorder* recorder,
-               std::string scenario_name);
+               std::string scenario_name, const EventLog* events = nullptr);
   std::string Name() const override { return "video"; }
   double PeriodS() const override { return 0; }
   void Start(TickContext& ctx) override { CaptureIfDue(ctx.d); }
@@ -90,6 +90,7 @@ class VideoCapture : public Plugin {
   const ViewpointSource* viewpoint_;
   TrajectoryRecorder* recorder_;
   std::string scenario_name_;
+  const EventLog* events_;
   render::OverlayList overlays_;
   std::string log_;
 };

@@ -21,7 +21,7 @@ PickPlaceMonitor::PickPlaceMonitor(std::string name, PickPlaceMonitorConfig conf
     throw std::runtime_error("pick and place task a/b: site 'goal' must be a box (the interior volume)");
 }
 
-void PickPlaceMonitor::Start(TickContext&) {}
+void PickPlaceMonitor::Start(TickContext& ctx) { d_ = ctx.d; }
 
 bool PickPlaceMonitor::InGoal(const mjData* d) const {
   const Vec3 p = scene_.CubeWorld(d);
@@ -133,6 +133,28 @@ void PickPlaceMonitor::ReportMetrics(std::map<std::string, double>& metrics) con
   metrics[name_ + ".obstacle_contacts"] = obstacle_contacts_;
   metrics[name_ + ".final_xy_error_m"] = final_xy_error_m_;
   metrics[name_ + ".final_yaw_error_deg"] = RadToDeg(std::abs(final_yaw_error_rad_));
+}
+
+}  // namespace teletwin
+
+namespace teletwin {
+
+void PickPlaceMonitor::AddOverlays(render::OverlayList& o) const {
+  if (!d_) return;
+  const int g = scene_.goal_site;
+  const Vec3 p = Eigen::Map<const Vec3>(d_->site_xpos + 3 * g);
+  const Mat3 R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->site_xmat + 9 * g);
+  const render::Rgba colour = success_ ? render::Rgba{0.1f, 0.9f, 0.2f, 0.25f} : render::Rgba{1.0f, 0.8f, 0.1f, 0.2f};
+  if (config_.task == PickPlaceTask::kStack) {
+    o.spheres.push_back({p, 0.01, colour});
+  } else {
+    const mjtNum* size = scene_.m->site_size + 3 * g;
+    o.boxes.push_back({p, R, Vec3(size[0], size[1], size[2]), colour});
+  }
+  std::string text = std::string("task ") + (config_.task == PickPlaceTask::kBox ? "a" : config_.task == PickPlaceTask::kObstacles ? "b" : "c") +
+                     (success_ ? ": done" : grasped_ ? ": carrying" : ": reaching");
+  if (obstacle_contacts_ > 0) text += "  OBSTACLE HIT";
+  o.texts.push_back({render::OverlayText::Corner::kTopLeft, text, {}});
 }
 
 }  // namespace teletwin

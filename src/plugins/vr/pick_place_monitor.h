@@ -13,6 +13,7 @@
 #include <string>
 
 #include "plugins/vr/pick_place_scene.h"
+#include "plugins/overlay_source.h"
 #include "twin/plugin.h"
 
 namespace teletwin {
@@ -32,7 +33,7 @@ struct PickPlaceMonitorConfig {
   double drop_confirm_s = 0.1;            // the drop condition must hold this long [s]
 };
 
-class PickPlaceMonitor : public Plugin {
+class PickPlaceMonitor : public Plugin, public OverlaySource {
  public:
   // borrows m; throws std::runtime_error when the scene lacks an element the task needs
   PickPlaceMonitor(std::string name, PickPlaceMonitorConfig config, const mjModel* m);
@@ -52,8 +53,12 @@ class PickPlaceMonitor : public Plugin {
   // is the cube where the task wants it (not checking rest or release)
   bool InGoal(const mjData* d) const;
 
+  // the goal volume (task a, b) or goal point (task c), green once reached, and the task state
+  void AddOverlays(render::OverlayList& overlays) const override;
+
  private:
   std::string name_;
+  const mjData* d_ = nullptr;  // the trial's data, for the goal's pose in overlays
   PickPlaceMonitorConfig config_;
   PickPlaceScene scene_;
   bool grasped_ = false, lifted_ = false, success_ = false;

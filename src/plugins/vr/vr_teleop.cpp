@@ -91,3 +91,25 @@ void VrTeleop::ReportMetrics(std::map<std::string, double>& metrics) const {
 }
 
 }  // namespace teletwin
+
+namespace teletwin {
+
+void VrTeleop::AddOverlays(render::OverlayList& o) const {
+  // the paths are in the UR5 base frame, which the seed 003 scenes put at the world origin
+  const bool engaged = mapping_.Engaged();
+  if (!hand_path_.empty()) {
+    o.spheres.push_back({hand_path_.back(), 0.015, engaged ? render::Rgba{0.1f, 0.9f, 0.2f, 0.8f} : render::Rgba{0.6f, 0.6f, 0.6f, 0.6f}});
+    // the last ~1 s of both paths (125 samples at 8 ms), every 5th sample
+    const size_t n = hand_path_.size(), from = n > 125 ? n - 125 : 0;
+    for (size_t i = from + 5; i < n; i += 5) {
+      o.segments.push_back({hand_path_[i - 5], hand_path_[i], 2.0, render::OverlaySegment::Shape::kLine, {1.0f, 0.9f, 0.1f, 1}});
+      o.segments.push_back({gripper_path_[i - 5], gripper_path_[i], 2.0, render::OverlaySegment::Shape::kLine, {0.2f, 0.5f, 1.0f, 1}});
+    }
+  }
+  char text[160];
+  std::snprintf(text, sizeof(text), "VR teleop: %s  alpha %.2f  clutches %d  tracking rms %.1f mm",
+                engaged ? "engaged" : "clutched", config_.mapping.alpha, engages_ > 0 ? engages_ - 1 : 0, 1e3 * TrackingRms_m());
+  o.texts.push_back({render::OverlayText::Corner::kBottomLeft, text, {}});
+}
+
+}  // namespace teletwin

@@ -13,6 +13,7 @@
 #include "core/vr/pose_delta_mapping.h"
 #include "devices/operator_device.h"
 #include "robots/ur/ur_controller.h"
+#include "plugins/overlay_source.h"
 #include "twin/plugin.h"
 
 namespace teletwin {
@@ -24,7 +25,7 @@ struct VrTeleopConfig {
   size_t path_capacity = 0;              // recorded samples (reserved at construction)
 };
 
-class VrTeleop : public Plugin {
+class VrTeleop : public Plugin, public OverlaySource {
  public:
   // borrows the device, the port (the link or the twin) and the event log; `owned` is kept
   // alive with the plugin (e.g. the operator's observer)
@@ -48,6 +49,9 @@ class VrTeleop : public Plugin {
   int Clutches() const { return engages_; }
   const vr::PoseDeltaMapping& Mapping() const { return mapping_; }
   UrController& Controller() { return ur_; }
+  // the mapped hand target (green engaged, grey clutched), the last second of the hand and
+  // flange paths, and the teleoperation state as text
+  void AddOverlays(render::OverlayList& overlays) const override;
 
  private:
   std::string name_;
