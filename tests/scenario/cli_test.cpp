@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_support.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -13,20 +15,10 @@
 namespace {
 namespace fs = std::filesystem;
 
-struct Output {
-  int code;
-  std::string text;  // stdout and stderr
-};
+using Output = teletwin::test::CliOutput;
 
 Output Cli(const std::string& args) {
-  const std::string root = std::string(TELETWIN_TEST_DATA_DIR) + "/root";
-  const std::string cmd = "TELETWIN_DATA_DIR=" + root + " " + TELETWIN_CLI + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string text;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) text.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), text};
+  return teletwin::test::RunCli(args, "TELETWIN_DATA_DIR=" + std::string(TELETWIN_TEST_DATA_DIR) + "/root");
 }
 
 TEST(Cli, Version) {

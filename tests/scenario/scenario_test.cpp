@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/test_support.h"
 #include "scenario/trial.h"
 
 namespace teletwin {
@@ -139,13 +140,6 @@ TEST_F(ScenarioTest, SetOverridesAndNamesItsSource) {
   EXPECT_THROW(LoadScenario(p, {"novalue"}), ConfigError);
 }
 
-std::string Slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST_F(ScenarioTest, SameSeedGivesByteIdenticalResults) {
   // a lossy, jittery link makes the run depend on the seed
   const std::string p = Write("det.yaml", std::string(kGood) + "link: {delay_s: 0.01, jitter_s: 0.01, loss: 0.2}\nexpect_termination: any\n");
@@ -155,8 +149,8 @@ TEST_F(ScenarioTest, SameSeedGivesByteIdenticalResults) {
     Trial t(c);
     const TrialResult r = t.Run();
     WriteOutputs(t, r, (dir_ / ("run" + std::to_string(k))).string());
-    out[k] = Slurp((dir_ / ("run" + std::to_string(k)) / "result.json").string()) +
-             Slurp((dir_ / ("run" + std::to_string(k)) / "trajectory.csv").string());
+    out[k] = test::ReadFile((dir_ / ("run" + std::to_string(k)) / "result.json").string()) +
+             test::ReadFile((dir_ / ("run" + std::to_string(k)) / "trajectory.csv").string());
   }
   EXPECT_EQ(out[0], out[1]);
   EXPECT_NE(out[0], out[2]);

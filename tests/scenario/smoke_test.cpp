@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/test_support.h"
 #include "scenario/trial.h"
 
 namespace teletwin {
@@ -47,13 +48,6 @@ TEST_P(Smoke, FollowsWaypointsInsideRangesUnderSpeedLimits) {
   }
 }
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST_P(Smoke, SameSeedTwiceGivesIdenticalFiles) {
   const std::string file = DataPath("scenarios/smoke_" + GetParam() + ".yaml");
   std::string texts[2];
@@ -62,7 +56,7 @@ TEST_P(Smoke, SameSeedTwiceGivesIdenticalFiles) {
     const TrialResult r = trial.Run();
     const fs::path out = fs::path(TELETWIN_TEST_BINARY_DIR) / ("smoke_det_" + GetParam() + std::to_string(k));
     WriteOutputs(trial, r, out.string());
-    texts[k] = Slurp(out / "result.json") + Slurp(out / "trajectory.csv");
+    texts[k] = test::ReadFile(out / "result.json") + test::ReadFile(out / "trajectory.csv");
   }
   EXPECT_TRUE(texts[0] == texts[1]);
 }

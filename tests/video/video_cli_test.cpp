@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/test_support.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -18,27 +20,11 @@ extern "C" {
 namespace {
 namespace fs = std::filesystem;
 
-struct Output {
-  int code;
-  std::string text;
-};
+using teletwin::test::RunCli;
+using Output = teletwin::test::CliOutput;
 
-Output Cli(const std::string& args) {
-  const std::string cmd = std::string(TELETWIN_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string text;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) text.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), text};
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+Output Cli(const std::string& args) { return RunCli(args); }
+constexpr auto& ReadBytes = teletwin::test::ReadFile;
 
 // frames, width, height and frame rate of a video, read with libavformat
 struct Probe {
@@ -101,14 +87,14 @@ TEST_F(VideoCli, RunVideoReRendersFrameForFrame) {
   // re-render the log with the settings recorded in result.json: the same bytes
   const Output re = Cli("render " + (dir_ / "trajectory.csv").string() + " --video " + (dir_ / "re.mp4").string());
   ASSERT_EQ(re.code, 0) << re.text;
-  EXPECT_TRUE(Slurp(dir_ / "run.mp4") == Slurp(dir_ / "re.mp4")) << "re-rendered video differs";
-  EXPECT_TRUE(Slurp(dir_ / "run_track-link6.mp4") == Slurp(dir_ / "re_track-link6.mp4"));
+  EXPECT_TRUE(ReadBytes(dir_ / "run.mp4") == ReadBytes(dir_ / "re.mp4")) << "re-rendered video differs";
+  EXPECT_TRUE(ReadBytes(dir_ / "run_track-link6.mp4") == ReadBytes(dir_ / "re_track-link6.mp4"));
 
   // and the same seed gives the same video again
   const fs::path again = dir_ / "again";
   ASSERT_EQ(Cli("run scenarios/smoke_kr6.yaml --out " + again.string() + " --video " + (again / "run.mp4").string() +
                 " --size 160x120 --fps 25 --camera default --camera track:link6").code, 0);
-  EXPECT_TRUE(Slurp(dir_ / "run.mp4") == Slurp(again / "run.mp4"));
+  EXPECT_TRUE(ReadBytes(dir_ / "run.mp4") == ReadBytes(again / "run.mp4"));
 }
 
 TEST_F(VideoCli, BadCameraAndSizeAreClearErrors) {
