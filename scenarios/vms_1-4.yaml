@@ -20,3 +20,8 @@ plugins:
     fixture: off
   - type: vms_task_monitor
     name: task
+video:                      # `teletwin suite` renders this trial: a fixed view and the operator's (eq. 3.2)
+  in_suite: true
+  cameras: [default, operator]
+  size: [640, 480]
+  fps: 30

@@ -121,8 +121,7 @@ Trial::Trial(ScenarioConfig config) : config_(std::move(config)) {
 Trial::~Trial() = default;
 
 void Trial::EnableVideo(const std::string& video_path, std::vector<StillRequest> stills) {
-  std::vector<Plugin*> plugins;
-  for (const auto& p : plugins_) plugins.push_back(p.get());
+  const std::vector<Plugin*> plugins = Plugins();
   video_ = std::make_unique<VideoCapture>(model_.get(), config_.video, video_path, std::move(stills), OverlaySources(plugins),
                                           FirstViewpointSource(plugins), recorder_.get(), config_.name, &events_);
   loop_->Add(video_.get());

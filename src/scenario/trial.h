@@ -99,6 +99,12 @@ class Trial {
   // and stills; call before Run(). Throws ConfigError for a bad camera or size.
   void EnableVideo(const std::string& video_path, std::vector<StillRequest> stills = {});
   const VideoCapture* Video() const { return video_.get(); }
+  // the scenario's plugins, in order
+  std::vector<Plugin*> Plugins() const {
+    std::vector<Plugin*> out;
+    for (const auto& p : plugins_) out.push_back(p.get());
+    return out;
+  }
 
  private:
   ScenarioConfig config_;

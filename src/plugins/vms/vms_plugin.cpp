@@ -1,4 +1,7 @@
+#include <cstdio>
 #include "plugins/vms/vms_plugin.h"
+
+#include "twin/robot_view.h"
 
 #include <cmath>
 
@@ -24,7 +27,8 @@ VmsPlugin::VmsPlugin(std::string name, VmsPluginConfig config, const mjModel* m,
       master_(config_.vms, q0_rad),
       maps_{VirtualHandMap(config_.hand_scale, config_.p_World_hand_init_m[0]),
             VirtualHandMap(config_.hand_scale, config_.p_World_hand_init_m[1])},
-      gestures_{GestureRecognizer(config_.gesture), GestureRecognizer(config_.gesture)} {
+      gestures_{GestureRecognizer(config_.gesture), GestureRecognizer(config_.gesture)},
+      head_(config_.viewpoint) {
   for (int h = 0; h < 2; ++h) {
     maps_[h].SetInitialTrackerPosition(config_.p_Tracker_hand_init_m[h]);
     maps_[h].SetViewRotation(config_.R_World_View);
@@ -44,7 +48,13 @@ VmsPlugin::VmsPlugin(std::string name, VmsPluginConfig config, const mjModel* m,
   FillScene(0);
 }
 
-void VmsPlugin::Start(TickContext& ctx) { FillScene(ctx.time_s); }
+void VmsPlugin::Start(TickContext& ctx) {
+  d_ = ctx.d;
+  arm_qpos_adr_ = RobotView(ctx.m).QposAdr();
+  nq_ = ctx.m->nq;
+  X_World_view_ = CameraPose(config_.viewpoint.X_World_Gaze, config_.viewpoint.initial);
+  FillScene(ctx.time_s);
+}
 
 void VmsPlugin::FillScene(double t) {
   const Vec3 tcp = kin_.TcpWorld();
@@ -98,6 +108,14 @@ PluginStatus VmsPlugin::Update(TickContext& ctx) {
   for (int h = 0; h < 2; ++h) {
     HandInput& in = input_.hands[h];
     in.tracked = have && frame_.Valid(which[h]);
+    // eq. 3.2: the head moves the operator's viewpoint (the first tracked sample is the reference)
+    if (h == 0 && have && frame_.Valid(Tracked::kHead)) {
+      if (!head_referenced_) {
+        head_.SetHeadReference(frame_.Point(Tracked::kHead).translation());
+        head_referenced_ = true;
+      }
+      X_World_view_ = head_.Update(frame_.Point(Tracked::kHead).translation());
+    }
     // seed 000 eq. 3.1
     if (in.tracked) in.p_World_hand_m = maps_[h].Map(frame_.Point(which[h]).translation());
     if (new_glove) gesture_now_[h] = gestures_[h].Update(h == 0 ? frame_.glove_left : frame_.glove_right);
@@ -140,6 +158,66 @@ void VmsPlugin::ReportMetrics(std::map<std::string, double>& metrics) const {
   metrics[name_ + ".sends_refused"] = static_cast<double>(state_.sends_refused);
   metrics[name_ + ".grasps_right"] = static_cast<double>(state_.grasps[1]);
   metrics[name_ + ".grasps_left"] = static_cast<double>(state_.grasps[0]);
+}
+
+}  // namespace teletwin::vms
+
+namespace teletwin::vms {
+
+void VmsPlugin::AddOverlays(render::OverlayList& o) const {
+  using render::Rgba;
+  const MasterOutput& out = master_.Output();
+  for (int h = 0; h < 2; ++h) {
+    const HandState& hs = out.hands[h];
+    if (state_.cycles == 0) continue;
+    Rgba colour{0.6f, 0.6f, 0.6f, 0.9f};
+    switch (hs.action) {
+      case HandAction::kIdle: break;
+      case HandAction::kSelecting: colour = {1.0f, 0.85f, 0.1f, 0.9f}; break;
+      case HandAction::kGrasp: colour = {0.1f, 0.85f, 0.2f, 0.9f}; break;
+      case HandAction::kLink: colour = {1.0f, 0.5f, 0.0f, 0.9f}; break;
+      case HandAction::kHold: colour = {0.2f, 0.4f, 1.0f, 0.9f}; break;
+      case HandAction::kRejected: colour = {0.9f, 0.1f, 0.1f, 0.9f}; break;
+    }
+    o.spheres.push_back({hs.p_World_hand_m, 0.025, colour});
+    if (hs.action == HandAction::kIdle || hs.action == HandAction::kRejected) continue;
+    const bool acting = hs.action == HandAction::kGrasp || hs.action == HandAction::kLink;
+    // the line to the reference point (selecting, hold) or to where the pull acts (grasp, link)
+    o.segments.push_back({hs.p_World_hand_m, acting ? hs.p_World_pull_m : hs.p_World_ref_m, 0.003,
+                          render::OverlaySegment::Shape::kCapsule, colour});
+    if (hs.action == HandAction::kLink)
+      o.segments.push_back({hs.p_World_ref_m, hs.p_World_pull_m, 0.006, render::OverlaySegment::Shape::kCylinder, colour});
+    if (acting && hs.f_World_N.norm() > 1e-9)  // 1 N drawn as 2 cm
+      o.arrows.push_back({hs.p_World_pull_m, hs.p_World_pull_m + 0.02 * hs.f_World_N, 0.004, {0.9f, 0.2f, 0.9f, 1}});
+    if (acting && config_.vms.fixture != FixtureMode::kOff)  // eq. 2.7's sphere around the anchor
+      o.spheres.push_back({hs.p_World_pull_m, config_.vms.sphere_radius_m, {0.3f, 0.8f, 1.0f, 0.15f}});
+  }
+  // the virtual robot (master) at theta_d, drawn as a ghost where it leads the twin (where the two
+  // coincide the ghost would only flicker against the twin's surfaces)
+  const bool leads = state_.measured_valid && state_.theta_measured_rad.size() == state_.theta_d_rad.size() &&
+                     (state_.theta_d_rad - state_.theta_measured_rad).cwiseAbs().maxCoeff() > DegToRad(0.5);
+  if (d_ && leads && state_.theta_d_rad.size() == static_cast<long>(arm_qpos_adr_.size())) {
+    render::OverlayGhost ghost;
+    ghost.qpos.assign(d_->qpos, d_->qpos + nq_);
+    for (size_t i = 0; i < arm_qpos_adr_.size(); ++i) ghost.qpos[arm_qpos_adr_[i]] = state_.theta_d_rad[static_cast<long>(i)];
+    ghost.rgba = {0.3f, 0.6f, 1.0f, 0.3f};
+    o.ghosts.push_back(std::move(ghost));
+  }
+  char text[160];
+  std::snprintf(text, sizeof(text), "VMS  left: %s  right: %s  fixture: %s", ActionName(out.hands[0].action),
+                ActionName(out.hands[1].action),
+                config_.vms.fixture == FixtureMode::kOff ? "off" : config_.vms.fixture == FixtureMode::kSphere ? "sphere" : "tunnel");
+  o.texts.push_back({render::OverlayText::Corner::kBottomLeft, text, {}});
+}
+
+std::optional<render::CameraSpec> VmsPlugin::OperatorViewpoint() const {
+  // E_view: x right, y towards the gaze point, z up; the renderer's camera looks along -z with y up
+  const Mat3& R = X_World_view_.linear();
+  Mat3 R_World_cam;
+  R_World_cam.col(0) = R.col(0);
+  R_World_cam.col(1) = R.col(2);
+  R_World_cam.col(2) = -R.col(1);
+  return render::CameraSpec::Pose(X_World_view_.translation(), R_World_cam, config_.viewpoint_fovy_rad);
 }
 
 }  // namespace teletwin::vms

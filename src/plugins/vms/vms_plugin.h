@@ -15,11 +15,13 @@
 #include <vector>
 
 #include "core/vms/gesture_recognizer.h"
+#include "core/vms/head_viewpoint.h"
 #include "core/vms/virtual_hand.h"
 #include "core/vms/virtual_robot_master.h"
 #include "devices/operator_device.h"
 #include "devices/vms/vms_scene_view.h"
 #include "robots/robot_port.h"
+#include "plugins/overlay_source.h"
 #include "twin/plugin.h"
 #include "twin/vms/virtual_robot_kinematics.h"
 
@@ -36,6 +38,10 @@ struct VmsPluginConfig {
   std::array<Vec3, 2> p_Tracker_hand_init_m{Vec3(-0.2, 0, 0), Vec3(0.2, 0, 0)};              // calibration
   double resync_tolerance_rad = 0.0873;  // 5 deg outside the command envelope
   double resync_window_s = 0.5;          // command history kept for the follow check (> delay + jitter + lag)
+  // eq. 3.2: the head-driven viewpoint of renders from the operator's view (gaze point in front
+  // of the RV-2A, looking from the operator's side)
+  HeadViewpointConfig viewpoint{Pose(Eigen::Translation3d(0.35, 0.0, 0.35)), {1.6, DegToRad(65), DegToRad(180)}};
+  double viewpoint_fovy_rad = DegToRad(45);
 };
 
 // the per-hand state for overlays and the last cycle's numbers
@@ -48,7 +54,7 @@ struct VmsPluginState {
   std::array<int64_t, 2> grasps{};  // grasp actions started per hand
 };
 
-class VmsPlugin : public Plugin {
+class VmsPlugin : public Plugin, public OverlaySource, public ViewpointSource {
  public:
   // borrows m, the port and the operator device (all outlive the plugin); q0 the start (n, rad)
   VmsPlugin(std::string name, VmsPluginConfig config, const mjModel* m, RobotPort* port, OperatorDevice* op,
@@ -65,6 +71,14 @@ class VmsPlugin : public Plugin {
   const VmsPluginState& State() const { return state_; }
   const VirtualRobotMaster& Master() const { return master_; }
   const VirtualRobotKinematics& Kinematics() const { return kin_; }
+
+  // the virtual hands coloured by action (grey idle, yellow selecting, green grasp, orange link,
+  // blue hold, red rejected), the line from each hand to its reference or grasp point, the force
+  // arrow, the attractive sphere (eq. 2.7) around the anchor while an action lasts, the virtual
+  // robot at theta_d as a ghost beside the twin, and the hands' actions as text
+  void AddOverlays(render::OverlayList& overlays) const override;
+  // the operator's viewpoint: eq. 3.2 from the head tracker (the initial view while untracked)
+  std::optional<render::CameraSpec> OperatorViewpoint() const override;
 
  private:
   void FillScene(double t);
@@ -87,6 +101,12 @@ class VmsPlugin : public Plugin {
   VmsSceneView scene_;
   VmsPluginState state_;
   Vec3 last_tcp_ = Vec3::Zero();
+  const mjData* d_ = nullptr;     // the trial's data (ghost qpos is its qpos with the arm at theta_d)
+  std::vector<int> arm_qpos_adr_;  // qpos address of each arm joint (n)
+  int nq_ = 0;
+  HeadViewpoint head_;
+  bool head_referenced_ = false;
+  Pose X_World_view_ = Pose::Identity();  // last eq. 3.2 viewpoint
 };
 
 }  // namespace teletwin::vms
