@@ -121,6 +121,8 @@ class Checker {
         const std::string name = unique_name(e, material_rows, "material");
         CheckNumbers(e, "material '" + name + "'");
         CollectUnsupported(e, "material '" + name + "'", report);
+      } else if (tag == "teletwin") {
+        // teletwin's own block, read by ReadUrdfExtension
       } else if (tag == "mujoco") {
         report.unsupported.push_back("<mujoco> compiler hints (line " + std::to_string(e->Row()) +
                                      "; teletwin writes its own)");

@@ -16,6 +16,7 @@
 
 #include "core/types.h"
 #include "importer/mesh_io.h"
+#include "importer/teletwin_extension.h"
 #include "importer/urdf_check.h"
 #include "twin/mujoco_model.h"
 
@@ -120,6 +121,7 @@ class Importer {
   ImportResult Run() {
     const UrdfCheckReport check = CheckUrdfFile(opt_.urdf_path);
     joint_order_ = check.joint_order;
+    ext_ = ReadUrdfExtension(opt_.urdf_path);
     urdf_dir_ = fs::absolute(opt_.urdf_path).parent_path();
     urdf_name_ = fs::path(opt_.urdf_path).filename().string();
 
@@ -158,6 +160,7 @@ class Importer {
     root.name = "base";
     BuildBody(model_->getRoot(), root, Pose::Identity());
     FindToolLink();
+    ResolveExtension();
 
     // unsupported content in one warning
     std::vector<std::string> lost = check.unsupported;
@@ -183,9 +186,10 @@ class Importer {
     for (const fs::path& file : {out, scene}) {
       try {
         ModelPtr m = LoadModel(file.string());
-        if (m->nu != static_cast<int>(result_.arm_joints.size()))
+        const int nu = static_cast<int>(result_.arm_joints.size()) + (result_.gripper_joint.empty() ? 0 : 1);
+        if (m->nu != nu)
           throw ImportError("MuJoCo loaded " + file.string() + " with " + std::to_string(m->nu) +
-                            " actuators, expected " + std::to_string(result_.arm_joints.size()));
+                            " actuators, expected " + std::to_string(nu));
       } catch (const MujocoError& e) {
         throw ImportError(std::string("the written model does not load in MuJoCo ") + MujocoVersion() +
                           ": " + e.what());
@@ -200,6 +204,9 @@ class Importer {
     joints_.clear();
     equalities_.clear();
     result_.arm_joints.clear();
+    body_of_joint_.clear();
+    root_children_.clear();
+    for (const BodyNode& child : root.children) root_children_.push_back(child.name);
     std::ostringstream bodies;
     EmitBody(root, bodies, 2);
     return Compose(bodies.str());
@@ -224,6 +231,7 @@ class Importer {
       const int dof = m->jnt_dofadr[j];
       const double M_ii = d->qM[m->dof_Madr[dof]];
       double kp = kp_.at(name);
+      const bool explicit_kp = Ext(name).kp.has_value();
       const double kp_max = M_ii * std::pow(kServoMaxOmegaDt / dt, 2);
       if (kp > kp_max) {
         Warn("joint '" + name + "': servo kp " + Num(kp) + " lowered to " + Num(kp_max) +
@@ -231,7 +239,7 @@ class Importer {
         kp = kp_max;
       }
       kp_[name] = kp;
-      servo_damping_[name] = 2.0 * kServoDampingRatio * std::sqrt(kp * M_ii);
+      servo_damping_[name] = explicit_kp ? 0.0 : 2.0 * kServoDampingRatio * std::sqrt(kp * M_ii);
     }
   }
 
@@ -293,6 +301,100 @@ class Importer {
     urdf::LinkConstSharedPtr link = model_->getRoot();
     while (!link->child_joints.empty()) link = model_->getLink(ChildJoints(link).front()->child_link_name);
     result_.tool_link = link->name;
+  }
+
+  // the settings of a joint from the <teletwin> block (empty when it has none)
+  const JointExtension& Ext(const std::string& joint) const {
+    static const JointExtension kNone;
+    const auto it = ext_.joints.find(joint);
+    return it == ext_.joints.end() ? kNone : it->second;
+  }
+
+  [[noreturn]] void FailAt(int line, const std::string& what) const {
+    throw ImportError(opt_.urdf_path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
+  }
+
+  // checks the <teletwin> block and the options against the tree; works out the home positions
+  void ResolveExtension() {
+    for (const auto& [name, j] : ext_.joints) {
+      const auto joint = model_->getJoint(name);
+      if (!joint) FailAt(j.line, "<teletwin> <joint name='" + name + "'>: no such joint in the URDF");
+      if (joint->type == urdf::Joint::FIXED)
+        FailAt(j.line, "<teletwin> <joint name='" + name + "'>: a fixed joint has no settings");
+      if (joint->mimic && (j.home || j.kp || j.max_accel))
+        FailAt(j.line, "<teletwin> <joint name='" + name + "'>: a mimic joint follows its source; only "
+                       "armature may be given");
+    }
+    // gripper: the option wins over the block
+    std::string gripper = opt_.gripper_joint.empty() ? ext_.gripper_joint : opt_.gripper_joint;
+    const std::string gripper_src = opt_.gripper_joint.empty() ? "<teletwin> <gripper joint='" + gripper + "'>"
+                                                               : "--gripper '" + gripper + "'";
+    const int gline = opt_.gripper_joint.empty() ? ext_.gripper_line : 0;
+    if (!gripper.empty()) {
+      const auto joint = model_->getJoint(gripper);
+      if (!joint) FailAt(gline, gripper_src + ": no such joint in the URDF");
+      if (joint->type != urdf::Joint::PRISMATIC && joint->type != urdf::Joint::REVOLUTE)
+        FailAt(gline, gripper_src + ": the gripper joint must be prismatic or revolute");
+      if (joint->mimic) FailAt(gline, gripper_src + ": the gripper joint is a mimic joint; name its source");
+      if (!joint->limits || !(joint->limits->upper > joint->limits->lower))
+        FailAt(gline, gripper_src + ": the gripper joint needs <limit lower upper> (its travel)");
+      result_.gripper_joint = gripper;
+      result_.gripper_open_m = joint->limits->upper;
+      for (const auto& [name, j] : model_->joints_)
+        if (j->mimic && j->mimic->joint_name == gripper) result_.gripper_followers.push_back(name);
+      std::sort(result_.gripper_followers.begin(), result_.gripper_followers.end(),
+                [&](const auto& a, const auto& b) { return joint_order_.at(a) < joint_order_.at(b); });
+    }
+    // tcp: the option, the block, or a link named `tcp`
+    std::string tcp = !opt_.tcp_link.empty() ? opt_.tcp_link : !ext_.tcp_link.empty() ? ext_.tcp_link : "";
+    if (!tcp.empty() && !model_->getLink(tcp))
+      FailAt(opt_.tcp_link.empty() ? ext_.tcp_line : 0,
+             (opt_.tcp_link.empty() ? "<teletwin> <tcp link='" : "--tcp '") + tcp + "': no such link in the URDF");
+    if (tcp.empty() && model_->getLink("tcp")) tcp = "tcp";
+    result_.tcp_link = tcp;
+    // collisions named in the block exist
+    std::set<std::string> names;
+    for (const auto& [n, link] : model_->links_)
+      for (const auto& c : link->collision_array)
+        if (c && !c->name.empty()) names.insert(c->name);
+    for (const auto& [name, c] : ext_.collisions)
+      if (!names.count(name))
+        FailAt(c.line, "<teletwin> <collision name='" + name + "'>: no <collision name='" + name + "'> in the URDF");
+    // home: the block's value, else zero clamped into the range; mimic joints follow their source
+    for (const auto& [name, j] : model_->joints_) {
+      if (j->type == urdf::Joint::FIXED || j->mimic) continue;
+      const bool limited = j->type != urdf::Joint::CONTINUOUS && j->limits;
+      const double lo = limited ? j->limits->lower : 0, hi = limited ? j->limits->upper : 0;
+      double h = limited ? std::clamp(0.0, std::min(lo, hi), std::max(lo, hi)) : 0.0;
+      if (const auto& e = Ext(name); e.home) {
+        h = *e.home;
+        if (limited && (h < lo || h > hi))
+          FailAt(e.line, "<teletwin> <joint name='" + name + "' home='" + Num(h) + "'>: outside the joint's range [" +
+                             Num(lo) + ", " + Num(hi) + "]");
+      }
+      home_[name] = h;
+    }
+    for (const auto& [name, j] : model_->joints_)
+      if (j->mimic) {
+        double v = j->mimic->offset + j->mimic->multiplier * (home_.count(j->mimic->joint_name) ? home_[j->mimic->joint_name] : 0.0);
+        if (j->limits && j->type != urdf::Joint::CONTINUOUS) v = std::clamp(v, j->limits->lower, std::max(j->limits->lower, j->limits->upper));
+        home_[name] = v;
+      }
+  }
+
+  // the body's own motion at home: the hand-written teletwin models' convention, so that qpos0
+  // is the home pose and a keyframe needs no qpos (MuJoCo 2.2 refuses a key shorter than nq, which
+  // would break every scene that adds a free object)
+  Pose HomeMotion(const urdf::JointConstSharedPtr& joint) const {
+    Pose X = Pose::Identity();
+    if (!joint) return X;
+    const double h = home_.count(joint->name) ? home_.at(joint->name) : 0.0;
+    Vec3 axis(joint->axis.x, joint->axis.y, joint->axis.z);
+    if (h == 0.0 || axis.norm() < 1e-9) return X;
+    axis.normalize();
+    if (joint->type == urdf::Joint::PRISMATIC) X.translation() = h * axis;
+    else X.linear() = Eigen::AngleAxisd(h, axis).toRotationMatrix();
+    return X;
   }
 
   // ---- materials and meshes ---------------------------------------------------------------------
@@ -500,7 +602,9 @@ class Importer {
   void EmitBody(const BodyNode& body, std::ostringstream& out, int depth) {
     const std::string pad(static_cast<size_t>(depth) * 2, ' ');
     const std::string in = pad + "  ";
-    out << pad << "<body name=\"" << Esc(body.name) << "\" " << PoseAttrs(body.X_ParentBody) << ">\n";
+    out << pad << "<body name=\"" << Esc(body.name) << "\" " << PoseAttrs(body.X_ParentBody * HomeMotion(body.joint))
+        << ">\n";
+    if (body.joint) body_of_joint_[body.joint->name] = body.name;
     if (const std::string inertial = Inertial(body); !inertial.empty()) out << in << inertial << "\n";
     if (body.joint) EmitJoint(*body.joint, out, in);
     for (const auto& [link, X_BodyLink] : body.links) {
@@ -516,12 +620,24 @@ class Importer {
         const auto& c = *link->collision_array[i];
         if (!c.geometry) continue;
         const std::string where = "link '" + link->name + "' <collision> " + std::to_string(i);
-        out << in << Geom(c.geometry, X_BodyLink * ToPose(c.origin), false,
-                          link->name + "_collision" + std::to_string(i), "", where)
-            << "\n";
+        std::string geom = Geom(c.geometry, X_BodyLink * ToPose(c.origin), false,
+                                c.name.empty() ? link->name + "_collision" + std::to_string(i) : c.name, "", where);
+        if (const auto it = ext_.collisions.find(c.name); !c.name.empty() && it != ext_.collisions.end()) {
+          std::string attrs;
+          if (it->second.condim) attrs += " condim=\"" + std::to_string(*it->second.condim) + "\"";
+          if (!it->second.friction.empty()) attrs += " friction=\"" + it->second.friction + "\"";
+          if (!it->second.solref.empty()) attrs += " solref=\"" + it->second.solref + "\"";
+          if (!it->second.solimp.empty()) attrs += " solimp=\"" + it->second.solimp + "\"";
+          geom.insert(geom.size() - 2, attrs);
+        }
+        out << in << geom << "\n";
       }
       // a site at every link origin, and `flange` at the tool frame
       std::string site = link->name;
+      if (site == "tcp" && result_.tcp_link != "tcp") {
+        site = "tcp_link";
+        Warn("the site of link 'tcp' is named 'tcp_link'; 'tcp' marks the TCP at link '" + result_.tcp_link + "'");
+      }
       if (site == "flange" && result_.tool_link != "flange") {
         site = "flange_link";
         Warn("the site of link 'flange' is named 'flange_link'; 'flange' marks "
@@ -531,6 +647,8 @@ class Importer {
           << " size=\"0.005\" group=\"4\"/>\n";
       if (link->name == result_.tool_link && site != "flange")
         out << in << "<site name=\"flange\" " << PoseAttrs(X_BodyLink) << " size=\"0.01\" group=\"4\"/>\n";
+      if (link->name == result_.tcp_link && site != "tcp")
+        out << in << "<site name=\"tcp\" " << PoseAttrs(X_BodyLink) << " size=\"0.008\" group=\"4\"/>\n";
     }
     for (const BodyNode& child : body.children) EmitBody(child, out, depth + 1);
     out << pad << "</body>\n";
@@ -556,6 +674,8 @@ class Importer {
         << "\" axis=\"" << Vec(axis) << "\"";
     if (limited) out << " limited=\"true\" range=\"" << Num(lo) << " " << Num(hi) << "\"";
     else out << " limited=\"false\"";
+    if (const double h = home_.count(j.name) ? home_.at(j.name) : 0.0; h != 0.0) out << " ref=\"" << Num(h) << "\"";
+    if (const auto& e = Ext(j.name); e.armature && *e.armature > 0) out << " armature=\"" << Num(*e.armature) << "\"";
     const double damping = (j.dynamics ? j.dynamics->damping : 0.0) +
                            (servo_damping_.count(j.name) ? servo_damping_.at(j.name) : 0.0);
     if (damping != 0) out << " damping=\"" << Num(damping) << "\"";
@@ -565,9 +685,16 @@ class Importer {
     JointInfo info{j.name, limited, lo, hi, effort, velocity, slide, j.mimic};
     joints_.push_back(info);
     if (j.mimic) {
+      // MuJoCo's joint equality acts on qpos - qpos0 of both joints: q1 - r1 = c0 + c1 (q2 - r2),
+      // so the URDF's q1 = offset + multiplier q2 becomes c0 = offset + multiplier r2 - r1
+      const double r1 = home_.count(j.name) ? home_.at(j.name) : 0.0;
+      const double r2 = home_.count(j.mimic->joint_name) ? home_.at(j.mimic->joint_name) : 0.0;
       equalities_.push_back("<joint name=\"mimic_" + Esc(j.name) + "\" joint1=\"" + Esc(j.name) +
                             "\" joint2=\"" + Esc(j.mimic->joint_name) + "\" polycoef=\"" +
-                            Num(j.mimic->offset) + " " + Num(j.mimic->multiplier) + " 0 0 0\"/>");
+                            Num(j.mimic->offset + j.mimic->multiplier * r2 - r1) + " " + Num(j.mimic->multiplier) +
+                            " 0 0 0\" solref=\"" + kMimicSolref + "\" solimp=\"" + kMimicSolimp + "\"/>");
+    } else if (j.name == result_.gripper_joint) {
+      // driven by actuator `gripper`, not an arm joint
     } else {
       result_.arm_joints.push_back(j.name);
     }
@@ -581,6 +708,9 @@ class Importer {
       << ". Regenerate rather than edit. -->\n";
     x << "<mujoco model=\"" << Esc(result_.robot_name) << "\">\n";
     x << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
+    // the hand-written teletwin robots' options: with pyramidal cones and impratio 1 a squeezed
+    // light object creeps out of the pads at mm/s; scenarios may override the time step
+    x << "  <option timestep=\"0.001\" cone=\"elliptic\" impratio=\"10\"/>\n";
 
     // metadata, per arm joint in chain order
     std::string names, speeds, accels;
@@ -596,7 +726,10 @@ class Importer {
       }
       names += (names.empty() ? "" : " ") + name;
       speeds += (speeds.empty() ? "" : " ") + Num(speed);
-      accels += (accels.empty() ? "" : " ") + Num(kAccelPerSpeed_1_s * speed);
+      const auto& e = Ext(name);
+      const double accel = e.max_accel ? (j.slide ? *e.max_accel * 1000.0 : RadToDeg(*e.max_accel))
+                                       : kAccelPerSpeed_1_s * speed;
+      accels += (accels.empty() ? "" : " ") + Num(accel);
     }
     x << "  <custom>\n"
       << "    <text name=\"teletwin_robot\" data=\"" << Esc(result_.robot_name) << "\"/>\n";
@@ -604,6 +737,8 @@ class Importer {
       x << "    <text name=\"teletwin_arm_joints\" data=\"" << Esc(names) << "\"/>\n"
         << "    <numeric name=\"teletwin_max_speed_deg_s\" data=\"" << speeds << "\"/>\n"
         << "    <numeric name=\"teletwin_max_accel_deg_s2\" data=\"" << accels << "\"/>\n";
+    if (!result_.gripper_joint.empty())
+      x << "    <numeric name=\"teletwin_gripper_open_m\" data=\"" << Num(result_.gripper_open_m) << "\"/>\n";
     x << "    <text name=\"teletwin_maker\" data=\"imported from " << Esc(urdf_name_) << "\"/>\n"
       << "    <text name=\"teletwin_tool_link\" data=\"" << Esc(result_.tool_link) << "\"/>\n"
       << "  </custom>\n";
@@ -613,18 +748,50 @@ class Importer {
     for (const auto& m : mesh_assets_) x << "    " << m << "\n";
     x << "  </asset>\n";
     x << "  <worldbody>\n" << bodies << "  </worldbody>\n";
+    // contacts: a body welded to the world is not filtered against its children by MuJoCo's
+    // parent rule, and the fingers touch each other when closed
+    std::vector<std::string> excludes;
+    for (const auto& child : root_children_)
+      excludes.push_back("<exclude body1=\"base\" body2=\"" + Esc(child) + "\"/>");
+    if (!result_.gripper_joint.empty()) {
+      std::vector<std::string> fingers = {body_of_joint_.at(result_.gripper_joint)};
+      for (const auto& f : result_.gripper_followers) fingers.push_back(body_of_joint_.at(f));
+      for (size_t a = 0; a < fingers.size(); ++a)
+        for (size_t b = a + 1; b < fingers.size(); ++b)
+          if (fingers[a] != fingers[b])
+            excludes.push_back("<exclude body1=\"" + Esc(fingers[a]) + "\" body2=\"" + Esc(fingers[b]) + "\"/>");
+    }
+    if (!excludes.empty()) {
+      x << "  <contact>\n";
+      for (const auto& e : excludes) x << "    " << e << "\n";
+      x << "  </contact>\n";
+    }
     if (!equalities_.empty()) {
       x << "  <equality>\n";
       for (const auto& e : equalities_) x << "    " << e << "\n";
       x << "  </equality>\n";
     }
+    const JointInfo* gripper = result_.gripper_joint.empty() ? nullptr : by_name.at(result_.gripper_joint);
+    if (gripper && !result_.gripper_followers.empty()) {
+      // the mean finger position: the servo puts an equal share of its force on each finger
+      const double n = 1.0 + static_cast<double>(result_.gripper_followers.size());
+      x << "  <tendon>\n    <fixed name=\"gripper\">\n"
+        << "      <joint joint=\"" << Esc(gripper->name) << "\" coef=\"" << Num(1.0 / n) << "\"/>\n";
+      for (const auto& f : result_.gripper_followers)
+        x << "      <joint joint=\"" << Esc(f) << "\" coef=\"" << Num(1.0 / (n * by_name.at(f)->mimic->multiplier))
+          << "\"/>\n";
+      x << "    </fixed>\n  </tendon>\n";
+    }
     if (!result_.arm_joints.empty()) {
       x << "  <!-- position servos: kp = effort / " << Num(kServoFullEffortError_rad)
         << " (full effort at that error) capped at M_ii (" << Num(kServoMaxOmegaDt)
-      << " / timestep)^2, critical damping added to the joint damping, forcerange = +-effort -->\n  <actuator>\n";
+      << " / timestep)^2, critical damping added to the joint damping (a kp from the URDF's <teletwin> block: "
+           "capped, no damping added), forcerange = +-effort -->\n  <actuator>\n";
       for (const auto& name : result_.arm_joints) {
         const JointInfo& j = *by_name[name];
-        if (!kp_.count(name)) {
+        if (!kp_.count(name) && Ext(name).kp) {
+          kp_[name] = *Ext(name).kp;
+        } else if (!kp_.count(name)) {
           kp_[name] = j.effort > 0 ? j.effort / kServoFullEffortError_rad : kDefaultServoKp;
           if (!(j.effort > 0))
             Warn("joint '" + name + "' has no effort limit; servo kp " + Num(kDefaultServoKp) + " and no force limit");
@@ -635,24 +802,27 @@ class Importer {
         if (j.effort > 0) x << " forcelimited=\"true\" forcerange=\"" << Num(-j.effort) << " " << Num(j.effort) << "\"";
         x << "/>\n";
       }
+      if (gripper) {
+        const double travel = gripper->upper - gripper->lower;
+        const double kp = ext_.gripper_kp ? *ext_.gripper_kp
+                                          : (gripper->effort > 0 ? gripper->effort / travel : kDefaultServoKp);
+        x << "    <!-- gripper: " << (ext_.gripper_kp ? "kp from <teletwin><gripper>" : "kp = effort / travel")
+          << ", ctrl = finger position -->\n";
+        x << "    <position name=\"gripper\" "
+          << (result_.gripper_followers.empty() ? "joint=\"" + Esc(gripper->name) : std::string("tendon=\"gripper"))
+          << "\" kp=\"" << Num(kp) << "\" ctrllimited=\"true\" ctrlrange=\"" << Num(gripper->lower) << " "
+          << Num(gripper->upper) << "\"";
+        if (gripper->effort > 0)
+          x << " forcelimited=\"true\" forcerange=\"" << Num(-gripper->effort) << " " << Num(gripper->effort) << "\"";
+        x << "/>\n";
+      }
       x << "  </actuator>\n";
     }
-    // home: zeros clamped into range; mimic joints follow their source
-    std::map<std::string, double> q;
-    for (const auto& j : joints_) q[j.name] = j.limited ? std::clamp(0.0, j.lower, j.upper) : 0.0;
-    for (const auto& j : joints_)
-      if (j.mimic) {
-        double v = j.mimic->offset + j.mimic->multiplier * q[j.mimic->joint_name];
-        q[j.name] = j.limited ? std::clamp(v, j.lower, j.upper) : v;
-      }
-    std::string qpos, ctrl;
-    for (const auto& j : joints_) qpos += (qpos.empty() ? "" : " ") + Num(q[j.name]);
-    for (const auto& name : result_.arm_joints) ctrl += (ctrl.empty() ? "" : " ") + Num(q[name]);
-    if (!joints_.empty()) {
-      x << "  <keyframe>\n    <key name=\"home\" qpos=\"" << qpos << "\"";
-      if (!ctrl.empty()) x << " ctrl=\"" << ctrl << "\"";
-      x << "/>\n  </keyframe>\n";
-    }
+    // home: qpos0 through the joints' ref (see HomeMotion); the key holds it with ctrl only
+    std::string ctrl;
+    for (const auto& name : result_.arm_joints) ctrl += (ctrl.empty() ? "" : " ") + Num(home_.at(name));
+    if (gripper) ctrl += (ctrl.empty() ? "" : " ") + Num(home_.at(gripper->name));
+    if (!ctrl.empty()) x << "  <keyframe>\n    <key name=\"home\" ctrl=\"" << ctrl << "\"/>\n  </keyframe>\n";
     x << "</mujoco>\n";
     return x.str();
   }
@@ -666,7 +836,6 @@ class Importer {
     x << "<!-- scene for " << n << ": floor and lights around the imported robot -->\n"
       << "<mujoco model=\"" << n << "_scene\">\n"
       << "  <compiler angle=\"radian\" autolimits=\"true\" meshdir=\"" << Esc(meshdir) << "\"/>\n"
-      << "  <option timestep=\"0.002\"/>\n"
       << "  <visual>\n    <headlight diffuse=\"0.6 0.6 0.6\" ambient=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
       << "  </visual>\n"
       << "  <asset>\n"
@@ -704,6 +873,10 @@ class Importer {
   std::vector<std::string> mesh_assets_;
   std::vector<JointInfo> joints_;
   std::vector<std::string> equalities_;
+  UrdfExtension ext_;                             // the URDF's <teletwin> block
+  std::map<std::string, double> home_;            // home position per moving joint (rad or m)
+  std::map<std::string, std::string> body_of_joint_;  // MJCF body moved by each joint
+  std::vector<std::string> root_children_;        // bodies attached to `base`
   std::map<std::string, double> kp_;             // servo stiffness per arm joint
   std::map<std::string, double> servo_damping_;  // servo damping added to the joint's damping
 };

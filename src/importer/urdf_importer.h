@@ -23,6 +23,10 @@ struct ImportOptions {
   CollisionMode collision = CollisionMode::kHull;
   std::string scene_path;                  // scene wrapper; empty = models/scenes/NAME_scene.xml
                                            // when out_path sits in a robots/ folder, else beside it
+  std::string gripper_joint;  // finger joint whose servo becomes actuator `gripper` (overrides the
+                              // URDF's <teletwin><gripper>); "" = none unless the URDF names one
+  std::string tcp_link;       // link that carries site `tcp` (overrides <teletwin><tcp>); "" = a link
+                              // named `tcp` if there is one
 };
 
 // Output of one import.
@@ -33,6 +37,10 @@ struct ImportResult {
   std::vector<std::string> mesh_files;  // mesh files written
   std::vector<std::string> arm_joints;  // actuated joints in chain order
   std::string tool_link;                // the URDF link carrying the `flange` site
+  std::string gripper_joint;            // the joint driven by actuator `gripper`, "" = none
+  std::vector<std::string> gripper_followers;  // its mimic joints (the other fingers)
+  double gripper_open_m = 0;            // its upper limit, teletwin_gripper_open_m
+  std::string tcp_link;                 // the URDF link carrying the `tcp` site, "" = none
   std::vector<std::string> warnings;    // everything the user should know (one line each)
 };
 
@@ -56,6 +64,12 @@ constexpr double kServoFullEffortError_rad = 0.1;
 constexpr double kDefaultServoKp = 100.0;
 constexpr double kServoMaxOmegaDt = 2.0;
 constexpr double kServoDampingRatio = 1.0;
+// Gripper servo without an explicit <teletwin><gripper kp>: full effort at full travel,
+// kp = effort / travel (N/m).
+// Mimic joints follow their source through a stiff joint equality (MuJoCo solref, solimp), the
+// values of the hand-written teletwin grippers.
+inline constexpr const char* kMimicSolref = "0.002 1";
+inline constexpr const char* kMimicSolimp = "0.99 0.999 0.0005";
 // The teletwin acceleration limit for imported arms, which URDF cannot state: top speed reached in
 // 0.25 s, i.e. max_accel = 4 /s * max_speed.
 constexpr double kAccelPerSpeed_1_s = 4.0;

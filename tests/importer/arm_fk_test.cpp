@@ -1,6 +1,7 @@
 // The three arms' URDFs (models/urdf) imported and checked against the makers' figures: flange
 // pose by an independent product-of-exponentials or DH forward kinematics at 200 seeded random
 // configurations, masses, limits, inertia tensors, servos, metadata, home, and a stable hold.
+// (arm_vs_mjcf_test.cpp compares the same imports with the hand-written MJCF models.)
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 
 #include "core/random.h"
 #include "import_test_util.h"
+#include "importer/teletwin_extension.h"
 
 namespace teletwin::importer::test {
 namespace {
@@ -71,7 +73,7 @@ std::vector<ArmFigures> Arms() {
   {
     ArmFigures a;
     a.id = "rv2a";
-    a.joints = {"j1", "j2", "j3", "j4", "j5", "j6"};
+    a.joints = {"J1", "J2", "J3", "J4", "J5", "J6"};
     a.range_deg = {{-160, 160}, {-45, 135}, {50, 170}, {-160, 160}, {-120, 120}, {-200, 200}};
     a.speed_deg_s = {150, 150, 180, 240, 180, 330};
     const std::vector<Screw> s = {{Vec3::UnitZ(), Vec3(0, 0, 0)},          {Vec3::UnitY(), Vec3(0.1, 0, 0.35)},
@@ -85,7 +87,7 @@ std::vector<ArmFigures> Arms() {
   {
     ArmFigures a;
     a.id = "ur5";
-    a.joints = {"joint1", "joint2", "joint3", "joint4", "joint5", "joint6"};
+    a.joints = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
     a.range_deg.assign(6, {-360, 360});
     a.speed_deg_s.assign(6, 180);
     const double r = kDegToRad;
@@ -93,14 +95,15 @@ std::vector<ArmFigures> Arms() {
       return DhFk({0.089159, 0, 0, 0.10915, 0.09465, 0.0823}, {0, -0.425, -0.39225, 0, 0, 0},
                   {90 * r, 0, 0, 90 * r, -90 * r, 0}, q);
     };
-    a.masses_kg = {{"shoulder_link", 3.7},  {"upper_arm_link", 8.393}, {"forearm_link", 2.275},
-                   {"wrist_1_link", 1.219}, {"wrist_2_link", 1.219},   {"wrist_3_link", 0.1879}};
+    // UR's published masses; link6 carries UR's 0.1879 kg and the 0.7 kg gripper body (estimate)
+    a.masses_kg = {{"link1", 3.7},  {"link2", 8.393}, {"link3", 2.275},
+                   {"link4", 1.219}, {"link5", 1.219}, {"link6", 0.8879}};
     arms.push_back(a);
   }
   {
     ArmFigures a;
     a.id = "kr6";
-    a.joints = {"a1", "a2", "a3", "a4", "a5", "a6"};
+    a.joints = {"A1", "A2", "A3", "A4", "A5", "A6"};
     a.range_deg = {{-170, 170}, {-190, 45}, {-120, 156}, {-185, 185}, {-120, 120}, {-350, 350}};
     a.speed_deg_s = {360, 300, 360, 381, 388, 615};
     const std::vector<Screw> s = {{-Vec3::UnitZ(), Vec3(0, 0, 0)},         {Vec3::UnitY(), Vec3(0.025, 0, 0.4)},
@@ -127,12 +130,14 @@ class ArmImport : public ::testing::TestWithParam<ArmFigures> {
     data_ = MakeData(model_.get());
     urdf_ = urdf::parseURDFFile(ArmUrdf(arm.id));
     ASSERT_TRUE(urdf_);
+    extension_ = ReadUrdfExtension(ArmUrdf(arm.id));
   }
   fs::path dir_;
   ImportResult result_;
   ModelPtr model_;
   DataPtr data_;
   urdf::ModelInterfaceSharedPtr urdf_;
+  UrdfExtension extension_;
 };
 
 TEST_P(ArmImport, FlangeMatchesIndependentFkAtRandomConfigurations) {
@@ -140,7 +145,7 @@ TEST_P(ArmImport, FlangeMatchesIndependentFkAtRandomConfigurations) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   ASSERT_EQ(result_.arm_joints, arm.joints);
-  ASSERT_EQ(m->nq, 6);
+  ASSERT_EQ(m->nq, 8);  // six arm joints and two fingers
   Rng rng(20261213, "importer_fk_" + arm.id);
   double worst_pos = 0, worst_ang = 0;
   for (int n = 0; n < kConfigurations; ++n) {
@@ -209,13 +214,17 @@ TEST_P(ArmImport, MassesLimitsServosAndInertiaMatchTheUrdf) {
     ASSERT_GE(j, 0);
     const auto uj = urdf_->getJoint(arm.joints[i]);
     const double M_ii = home->qM[m->dof_Madr[m->jnt_dofadr[j]]];
-    const double kp = std::min(uj->limits->effort / kServoFullEffortError_rad,
-                               M_ii * std::pow(kServoMaxOmegaDt / m->opt.timestep, 2));
+    // the URDF's <teletwin> kp (no servo damping added), else the effort rule (critical damping)
+    const auto& ext = extension_.joints.at(arm.joints[i]);
+    const double kp_rule = ext.kp ? *ext.kp : uj->limits->effort / kServoFullEffortError_rad;
+    const double kp = std::min(kp_rule, M_ii * std::pow(kServoMaxOmegaDt / m->opt.timestep, 2));
+    const double servo_damping = ext.kp ? 0.0 : 2.0 * kServoDampingRatio * std::sqrt(kp * M_ii);
     EXPECT_TRUE(m->jnt_limited[j]);
     EXPECT_NEAR(m->jnt_range[2 * j], DegToRad(arm.range_deg[i][0]), 1e-9) << arm.joints[i];
     EXPECT_NEAR(m->jnt_range[2 * j + 1], DegToRad(arm.range_deg[i][1]), 1e-9) << arm.joints[i];
     EXPECT_NEAR(m->dof_damping[m->jnt_dofadr[j]],
-                uj->dynamics->damping + 2.0 * kServoDampingRatio * std::sqrt(kp * M_ii), 1e-6);
+                uj->dynamics->damping + servo_damping, 1e-6);
+    EXPECT_NEAR(m->dof_armature[m->jnt_dofadr[j]], ext.armature.value_or(0.0), kTextTol);
     EXPECT_NEAR(m->dof_frictionloss[m->jnt_dofadr[j]], uj->dynamics->friction, kTextTol);
     const int a = mj_name2id(m, mjOBJ_ACTUATOR, arm.joints[i].c_str());
     ASSERT_GE(a, 0);
@@ -233,7 +242,9 @@ TEST_P(ArmImport, MassesLimitsServosAndInertiaMatchTheUrdf) {
   ASSERT_EQ(m->numeric_size[speeds], 6);
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(m->numeric_data[m->numeric_adr[speeds] + i], arm.speed_deg_s[i], 1e-6);
-    EXPECT_NEAR(m->numeric_data[m->numeric_adr[accels] + i], kAccelPerSpeed_1_s * arm.speed_deg_s[i], 1e-6);
+    const auto& ext = extension_.joints.at(arm.joints[i]);
+    const double accel = ext.max_accel ? RadToDeg(*ext.max_accel) : kAccelPerSpeed_1_s * arm.speed_deg_s[i];
+    EXPECT_NEAR(m->numeric_data[m->numeric_adr[accels] + i], accel, 1e-6);
   }
   const int joints_text = mj_name2id(m, mjOBJ_TEXT, "teletwin_arm_joints");
   ASSERT_GE(joints_text, 0);
@@ -246,7 +257,7 @@ TEST_P(ArmImport, MassesLimitsServosAndInertiaMatchTheUrdf) {
   EXPECT_GE(mj_name2id(m, mjOBJ_BODY, "base"), 0);
 }
 
-TEST_P(ArmImport, HomeIsZeroClampedAndTheSceneHoldsItUnderGravity) {
+TEST_P(ArmImport, HomeIsTheUrdfsHomeAsQpos0AndTheSceneHoldsItUnderGravity) {
   const ArmFigures& arm = GetParam();
   ModelPtr scene = LoadModel(result_.scene_path);
   const mjModel* m = scene.get();
@@ -254,9 +265,14 @@ TEST_P(ArmImport, HomeIsZeroClampedAndTheSceneHoldsItUnderGravity) {
   const int key = mj_name2id(m, mjOBJ_KEY, "home");
   ASSERT_GE(key, 0);
   mj_resetDataKeyframe(m, d.get(), key);
+  EXPECT_EQ(m->key_qpos[0], m->qpos0[0]);  // the key gives ctrl only: its qpos is qpos0
   for (int i = 0; i < 6; ++i) {
-    const double expected = std::clamp(0.0, DegToRad(arm.range_deg[i][0]), DegToRad(arm.range_deg[i][1]));
-    EXPECT_NEAR(d->qpos[i], expected, 1e-9) << arm.joints[i];
+    const auto& ext = extension_.joints.at(arm.joints[i]);
+    const double expected = ext.home ? *ext.home
+                                     : std::clamp(0.0, DegToRad(arm.range_deg[i][0]), DegToRad(arm.range_deg[i][1]));
+    const int j = mj_name2id(m, mjOBJ_JOINT, arm.joints[i].c_str());
+    EXPECT_NEAR(m->qpos0[m->jnt_qposadr[j]], expected, 1e-9) << arm.joints[i];
+    EXPECT_NEAR(d->qpos[m->jnt_qposadr[j]], expected, 1e-9) << arm.joints[i];
     EXPECT_NEAR(d->ctrl[i], expected, 1e-9) << arm.joints[i];
   }
   // 2 s of simulation: gravity torque below the effort limit means the servo holds within the
