@@ -5,7 +5,8 @@
      so per-link masses and inertias are the MJCF's, geoms are the MJCF primitives (a capsule is
      a cylinder and two spheres), and the <teletwin> block carries what URDF cannot state: home
      (the MJCF joint refs), armature, servo kp, acceleration limits, the gripper, pad contacts.
-     Joint velocity limits are the maker's rated speeds; efforts are the MJCF torque limits.
+     Joint velocity limits are the maker's rated speeds (the fingers' 0.1 m/s is a placeholder
+     teletwin does not read); efforts are the MJCF torque limits. Written by from_mjcf.py.
      Import: teletwin import models/urdf/ur5.urdf --out models/robots/NAME.xml
      The MJCF's own notes follow.
 

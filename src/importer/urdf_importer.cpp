@@ -241,6 +241,19 @@ class Importer {
       kp_[name] = kp;
       servo_damping_[name] = explicit_kp ? 0.0 : 2.0 * kServoDampingRatio * std::sqrt(kp * M_ii);
     }
+    // the gripper by the rule: each of the n fingers feels kp/n, and gets critical damping for it
+    if (!result_.gripper_joint.empty() && !ext_.gripper_kp) {
+      std::vector<std::string> fingers = {result_.gripper_joint};
+      fingers.insert(fingers.end(), result_.gripper_followers.begin(), result_.gripper_followers.end());
+      const auto g = model_->getJoint(result_.gripper_joint);
+      const double travel = g->limits->upper - g->limits->lower;
+      const double kp = g->limits->effort > 0 ? g->limits->effort / travel : kDefaultServoKp;
+      for (const auto& name : fingers) {
+        const int j = mj_name2id(m.get(), mjOBJ_JOINT, name.c_str());
+        const double M_ii = d->qM[m->dof_Madr[m->jnt_dofadr[j]]];
+        servo_damping_[name] = 2.0 * kServoDampingRatio * std::sqrt(kp / static_cast<double>(fingers.size()) * M_ii);
+      }
+    }
   }
 
   // records a warning once
