@@ -176,7 +176,7 @@ TEST(TaskMonitor, AContactWithAnObstacleFailsTheTrial) {
 }
 
 TEST(Scenarios, EveryCaseLoadsAndBuilds) {
-  for (const char* id : {"1-1", "1-2", "1-3", "1-4", "1-5", "1-6", "2-1", "2-2", "2-3"}) {
+  for (const std::string id : {"1-1", "1-2", "1-3", "1-4", "1-5", "1-6", "2-1", "2-2", "2-3"}) {
     SCOPED_TRACE(id);
     ScenarioConfig c = LoadScenario("scenarios/vms_" + id + ".yaml");
     EXPECT_EQ(c.robot, "rv2a");
