@@ -13,7 +13,7 @@
   with qpos would break every scene that includes this file and adds a free object. The joints'
   ref attributes therefore make qpos0 the home pose (J3 = 90, J5 = 90 deg: gripper pointing down),
   the bodies carry the matching rotation, and the home key gives ctrl only (its qpos is qpos0).
-  Masses and inertias are ESTIMATES: 37 kg total (Mitsubishi's catalogue mass of the RV-2A)
+  Masses and inertias are ESTIMATES: 35.9 kg modelled against the 37 kg catalogue mass of the RV-2A
   shared over the links by volume, each inertia that of a solid box or cylinder of the link's
   envelope. Collision geometry: primitives fitted to the outline of the arm (estimates, +-10 mm).
 -->
