@@ -1,5 +1,5 @@
 // Import speed of a six-axis arm with meshes, and the mj_step rate of the imported model next to
-// a hand-written primitive model of the same arm, measured in the same run (ratio printed).
+// the hand-written twin of the same arm (models/scenes/ur5_scene.xml), in the same run (ratio printed).
 //
 // The arm is models/urdf/ur5.urdf with every cylinder replaced by a generated convex mesh
 // (ASCII STL in millimetres, 256 sides, URDF scale 0.001), so the import exercises mesh reading,
@@ -93,57 +93,9 @@ std::string Imported(CollisionMode mode) {
   return teletwin::importer::ImportUrdf(o).scene_path;
 }
 
-// the same arm written by hand: DH frames, capsules, position servos
-const char* kHandWrittenUr5 = R"(<mujoco model="ur5_hand">
-  <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002"/>
-  <worldbody>
-    <geom name="floor" type="plane" size="0 0 0.05"/>
-    <body name="base">
-      <geom type="cylinder" size="0.07 0.04" pos="0 0 0.04"/>
-      <body name="shoulder_link">
-        <inertial pos="0 0 0.06" mass="3.7" diaginertia="0.0103 0.0103 0.0067"/>
-        <joint name="joint1" axis="0 0 1" range="-6.28 6.28" damping="30"/>
-        <geom type="capsule" size="0.06 0.03" pos="0 0 0.09"/>
-        <body name="upper_arm_link" pos="0 0 0.089159" quat="0.7071068 0.7071068 0 0">
-          <inertial pos="-0.2125 0 0.136" mass="8.393" diaginertia="0.0127 0.1327 0.1327"/>
-          <joint name="joint2" axis="0 0 1" range="-6.28 6.28" damping="60"/>
-          <geom type="capsule" fromto="0 0 0.136 -0.425 0 0.136" size="0.055"/>
-          <body name="forearm_link" pos="-0.425 0 0">
-            <inertial pos="-0.196 0 0.016" mass="2.275" diaginertia="0.0049 0.0312 0.0312"/>
-            <joint name="joint3" axis="0 0 1" range="-6.28 6.28" damping="30"/>
-            <geom type="capsule" fromto="0 0 0.016 -0.39225 0 0.016" size="0.04"/>
-            <body name="wrist_1_link" pos="-0.39225 0 0">
-              <inertial pos="0 0 0.1" mass="1.219" diaginertia="0.0015 0.0015 0.001"/>
-              <joint name="joint4" axis="0 0 1" range="-6.28 6.28" damping="5"/>
-              <geom type="capsule" size="0.04 0.04" pos="0 0 0.1"/>
-              <body name="wrist_2_link" pos="0 0 0.10915" quat="0.7071068 0.7071068 0 0">
-                <inertial pos="0 0 0.08" mass="1.219" diaginertia="0.0015 0.0015 0.001"/>
-                <joint name="joint5" axis="0 0 1" range="-6.28 6.28" damping="5"/>
-                <geom type="capsule" size="0.04 0.04" pos="0 0 0.08"/>
-                <body name="wrist_3_link" pos="0 0 0.09465" quat="0.7071068 -0.7071068 0 0">
-                  <inertial pos="0 0 0.06" mass="0.1879" diaginertia="0.0001 0.0001 0.0001"/>
-                  <joint name="joint6" axis="0 0 1" range="-6.28 6.28" damping="1"/>
-                  <geom type="cylinder" size="0.032 0.02" pos="0 0 0.06"/>
-                  <site name="flange" pos="0 0 0.0823"/>
-                </body>
-              </body>
-            </body>
-          </body>
-        </body>
-      </body>
-    </body>
-  </worldbody>
-  <actuator>
-    <position joint="joint1" kp="1500" forcerange="-150 150"/>
-    <position joint="joint2" kp="1500" forcerange="-150 150"/>
-    <position joint="joint3" kp="1500" forcerange="-150 150"/>
-    <position joint="joint4" kp="280" forcerange="-28 28"/>
-    <position joint="joint5" kp="280" forcerange="-28 28"/>
-    <position joint="joint6" kp="100" forcerange="-28 28"/>
-  </actuator>
-</mujoco>
-)";
+// the same arm written by hand: the project's own UR5 twin (models/robots/ur5.xml, with its
+// gripper) in its scene with a floor, like the imported scene
+std::string HandWrittenUr5() { return std::string(TELETWIN_SOURCE_DIR_STR) + "/models/scenes/ur5_scene.xml"; }
 
 // servo targets: upper arm raised, everything else at zero; the arm touches nothing there
 void SetTargets(const mjModel* m, mjData* d) {
@@ -168,20 +120,20 @@ void BM_ImportUr5WithMeshes(benchmark::State& state) {
 BENCHMARK(BM_ImportUr5WithMeshes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Step(benchmark::State& state) {
-  teletwin::ModelPtr m = state.range(0) == 0   ? teletwin::LoadModelFromString(kHandWrittenUr5)
+  teletwin::ModelPtr m = state.range(0) == 0   ? teletwin::LoadModel(HandWrittenUr5())
                          : state.range(0) == 1 ? teletwin::LoadModel(Imported(CollisionMode::kHull))
                                                : teletwin::LoadModel(Imported(CollisionMode::kPrimitives));
   teletwin::DataPtr d = teletwin::MakeData(m.get());
   SetTargets(m.get(), d.get());
   for (auto _ : state) mj_step(m.get(), d.get());
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(state.range(0) == 0 ? "hand-written primitives" : state.range(0) == 1 ? "imported, mesh hulls" : "imported, fitted primitives");
+  state.SetLabel(state.range(0) == 0 ? "hand-written twin (models/robots/ur5.xml)" : state.range(0) == 1 ? "imported, mesh hulls" : "imported, fitted primitives");
 }
 BENCHMARK(BM_Step)->Arg(0)->Arg(1)->Arg(2);
 
 // the ratio against the hand-written baseline, both measured back to back in this benchmark
 void BM_StepRatioImportedOverHandWritten(benchmark::State& state) {
-  teletwin::ModelPtr hand = teletwin::LoadModelFromString(kHandWrittenUr5);
+  teletwin::ModelPtr hand = teletwin::LoadModel(HandWrittenUr5());
   teletwin::ModelPtr hull = teletwin::LoadModel(Imported(CollisionMode::kHull));
   teletwin::ModelPtr prim = teletwin::LoadModel(Imported(CollisionMode::kPrimitives));
   double r_hull = 0, r_prim = 0, base = 0;
