@@ -115,6 +115,9 @@ constexpr Variant kVariants[] = {
     {"fast_pipelined", false, false, true},    // no shadows, no reflections, no MSAA
     {"shadow1024_pipelined", true, true, true, 1024},  // all effects, 1024^2 shadow maps
     {"fast_sync", false, false, false},
+    // teletwin's default `video.quality: fast`: shadows and reflections kept, MSAA off, 1024^2
+    // shadow maps (enough for a 640x480 or 1280x720 frame), encoding in the render thread
+    {"teletwin_quality_fast", true, false, false, 1024},
 };
 
 // runs a trial of the model until `frames` frames are written; returns the capture loop time
@@ -204,8 +207,8 @@ void BM_Teletwin(benchmark::State& state) {
 // mujoco-record first, so teletwin can match its frame counts
 BENCHMARK(BM_MujocoRecord)->Args({640, 480})->Args({1280, 720})->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Teletwin)
-    ->ArgsProduct({{640}, {480}, {0, 1, 2, 3, 4, 5}})
-    ->ArgsProduct({{1280}, {720}, {0, 1, 2, 3, 4, 5}})
+    ->ArgsProduct({{640}, {480}, {0, 1, 2, 3, 4, 5, 6}})
+    ->ArgsProduct({{1280}, {720}, {0, 1, 2, 3, 4, 5, 6}})
     ->ArgNames({"w", "h", "variant"})
     ->Iterations(1)
     ->UseManualTime()
@@ -218,9 +221,10 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   std::printf("\nmodel %s, %d fps video, GL renderer: %s\n", kModel, kFps, g_gl_renderer.c_str());
-  std::printf("variants: 0 = %s, 1 = %s, 2 = %s (MSAA off), 3 = %s (shadows, reflections, MSAA off), 4 = %s, 5 = %s\n",
+  std::printf("variants: 0 = %s, 1 = %s, 2 = %s (MSAA off), 3 = %s (shadows, reflections, MSAA off), 4 = %s, 5 = %s, "
+              "6 = %s (MSAA off, 1024 px shadows)\n",
               kVariants[0].name, kVariants[1].name, kVariants[2].name, kVariants[3].name, kVariants[4].name,
-              kVariants[5].name);
+              kVariants[5].name, kVariants[6].name);
   for (int w : {640, 1280}) {
     const auto base = g_fps.find("mujoco-record/" + std::to_string(w));
     if (base == g_fps.end()) continue;
