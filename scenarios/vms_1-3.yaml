@@ -4,6 +4,8 @@ description: "seed 000 positioning task, case 1-3: VMS with virtual fixture, no 
 robot: rv2a
 scene: models/scenes/rv2a_positioning.xml
 seed: 1
+controller:
+  mode: stream            # the robot takes the commander's stream each cycle (real-time external control)
 duration_s: 60
 link:
   delay_s: 0         # near site

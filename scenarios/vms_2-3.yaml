@@ -4,6 +4,8 @@ description: "seed 000 positioning task, case 2-3: keyboard (remote site)"
 robot: rv2a
 scene: models/scenes/rv2a_positioning.xml
 seed: 1
+controller:
+  mode: stream            # the robot takes the commander's stream each cycle (real-time external control)
 duration_s: 120
 link:
   delay_s: 0.15      # remote site over the internet (one way; section 3.4, an assumption)

@@ -4,6 +4,8 @@ scene: models/scenes/ur5_pick_place_a.xml
 description: "seed 003 task (a): simple grasping: the cube into the transparent box"
 default: true
 seed: 1
+controller:
+  mode: stream            # the robot takes the commander's stream each cycle (real-time external control)
 duration_s: 45
 operator:
   model: vr_operator

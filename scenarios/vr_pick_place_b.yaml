@@ -4,6 +4,8 @@ scene: models/scenes/ur5_pick_place_b.xml
 description: "seed 003 task (b): the cube into the box around the obstacles"
 
 seed: 1
+controller:
+  mode: stream            # the robot takes the commander's stream each cycle (real-time external control)
 duration_s: 45
 operator:
   model: vr_operator

@@ -4,6 +4,8 @@ scene: models/scenes/ur5_pick_place_c.xml
 description: "seed 003 task (c): stacking: the cube onto the other cube (1 cm, 10 deg)"
 
 seed: 1
+controller:
+  mode: stream            # the robot takes the commander's stream each cycle (real-time external control)
 duration_s: 45
 operator:
   model: vr_operator

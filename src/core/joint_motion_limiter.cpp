@@ -37,10 +37,22 @@ void JointMotionLimiter::Reset(const VecX& q_rad) {
   target_ = q_rad;
   speed_cap_ = limits_.max_speed_rad_s;
   accel_cap_ = limits_.max_accel_rad_s2;
+  stream_period_s_ = 0;
   at_target_ = true;
 }
 
+void JointMotionLimiter::SetStreamTarget(const VecX& q_target_rad, const VecX& v_ff_rad_s, double period_s) {
+  target_ = q_target_rad;
+  v_ff_ = v_ff_rad_s;
+  stream_period_s_ = period_s;
+  since_sample_s_ = 0;
+  speed_cap_ = limits_.max_speed_rad_s;
+  accel_cap_ = limits_.max_accel_rad_s2;
+  at_target_ = false;
+}
+
 void JointMotionLimiter::SetTarget(const VecX& q_target_rad) {
+  stream_period_s_ = 0;
   target_ = q_target_rad;
   // synchronise: one normalised trapezoid s(t) in [0, 1] with the largest speed and acceleration
   // every joint allows, q = q0 + s (target - q0); from rest the move is a straight line in joint
@@ -77,7 +89,24 @@ bool JointMotionLimiter::Step(double dt_s) {
     // the fastest speed from which braking at a, one tick at a time, still stops at the target
     // (the discrete form of v^2 = 2 a |e|)
     const double v_stop = a * dt_s * (std::sqrt(0.25 + 2.0 * std::abs(e) / (a * dt_s * dt_s)) - 0.5);
-    const double v_des = std::copysign(std::min(speed_cap_[i], v_stop), e);
+    double v_des = std::copysign(std::min(speed_cap_[i], v_stop), e);
+    if (stream_period_s_ > 0 && since_sample_s_ < stream_period_s_) {
+      // streaming: the sample moves on at v_ff until the next one is due; track it with
+      // feed-forward and close the remaining gap within one period (v_stop still bounds the
+      // approach to a sample that holds still)
+      const double ahead =
+          std::clamp(target_[i] + v_ff_[i] * since_sample_s_, limits_.lower_rad[i], limits_.upper_rad[i]) - q_[i];
+      // the correction closes the gap within a period, but no faster than it could brake over the
+      // gap (the relative form of v^2 = 2 a |e|), so an accelerating stream is not overshot
+      const double v_gap = a_max * dt_s * (std::sqrt(0.25 + 2.0 * std::abs(ahead) / (a_max * dt_s * dt_s)) - 0.5);
+      const double v_track = v_ff_[i] + std::copysign(std::min(std::abs(ahead) / stream_period_s_, v_gap), ahead);
+      v_des = std::abs(v_ff_[i]) > 1e-9 ? std::clamp(v_track, -speed_cap_[i], speed_cap_[i])
+                                         : std::copysign(std::min({speed_cap_[i], v_stop, std::abs(v_track)}), e);
+      // never faster than what can still stop on the joint's range limit ahead
+      const double room = v_des > 0 ? limits_.upper_rad[i] - q_[i] : q_[i] - limits_.lower_rad[i];
+      const double v_room = a_max * dt_s * (std::sqrt(0.25 + 2.0 * std::max(room, 0.0) / (a_max * dt_s * dt_s)) - 0.5);
+      v_des = std::copysign(std::min(std::abs(v_des), v_room), v_des);
+    }
     // speeding up uses the synchronised acceleration; braking may use the joint's full limit
     const bool braking = std::abs(v_des) < std::abs(v_[i]) || v_des * v_[i] < 0;
     const double a_step = (braking ? a_max : a) * dt_s;
@@ -86,14 +115,21 @@ bool JointMotionLimiter::Step(double dt_s) {
     // the speed limit is a hard bound whatever happened before
     v_[i] = std::clamp(v_[i], -limits_.max_speed_rad_s[i], limits_.max_speed_rad_s[i]);
     // land on the target when this tick reaches it and stopping is within the acceleration limit
-    if (std::abs(e) <= std::abs(v_[i]) * dt_s + 1e-15 && v_[i] * e >= 0 && std::abs(v_old) <= a_max * dt_s) {
+    const bool streaming_on = stream_period_s_ > 0 && since_sample_s_ < stream_period_s_ && std::abs(v_ff_[i]) > 1e-9;
+    if (!streaming_on && std::abs(e) <= std::abs(v_[i]) * dt_s + 1e-15 && v_[i] * e >= 0 && std::abs(v_old) <= a_max * dt_s) {
       q_[i] = target_[i];
       v_[i] = 0.0;
       continue;
     }
     q_[i] += v_[i] * dt_s;
+    // the range is a hard bound: the discrete braking above may leave a sliver past it
+    if (q_[i] > limits_.upper_rad[i] || q_[i] < limits_.lower_rad[i]) {
+      q_[i] = std::clamp(q_[i], limits_.lower_rad[i], limits_.upper_rad[i]);
+      v_[i] = 0.0;
+    }
     moving = true;
   }
+  since_sample_s_ += dt_s;
   if (!moving) at_target_ = true;
   return moving;
 }

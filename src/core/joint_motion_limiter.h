@@ -27,8 +27,14 @@ class JointMotionLimiter {
 
   // resets the setpoint to q (n) at rest
   void Reset(const VecX& q_rad);
-  // sets a new target (n); the caller has checked it lies inside the joint ranges
+  // sets a new point-to-point target (n): a synchronised trapezoid that stops on it; the caller
+  // has checked it lies inside the joint ranges
   void SetTarget(const VecX& q_target_rad);
+  // sets the next sample of a streamed trajectory (n), expected every period_s, with its
+  // velocity v_ff (n, e.g. the difference of the last two samples over the period): the setpoint
+  // tracks the stream with feed-forward instead of stopping on every sample, still within the
+  // speed and acceleration limits, and brakes to stop on the last sample once the stream holds
+  void SetStreamTarget(const VecX& q_target_rad, const VecX& v_ff_rad_s, double period_s);
   // advances the setpoint by dt_s; returns true while moving
   bool Step(double dt_s);
 
@@ -43,6 +49,9 @@ class JointMotionLimiter {
   VecX q_, v_, target_;
   VecX speed_cap_;  // per-joint speed cap for the current move (synchronised), <= max speed
   VecX accel_cap_;  // per-joint acceleration cap for the current move (synchronised)
+  VecX v_ff_;       // streamed sample's velocity (n)
+  double stream_period_s_ = 0;  // > 0 while following a stream
+  double since_sample_s_ = 0;   // time since the last streamed sample
   bool at_target_ = true;
 };
 

@@ -41,7 +41,17 @@ PortStatus TwinRobot::SendJoint(double now_s, const VecX& q_target_rad) {
     return Refuse(now_s, PortStatus::kRefusedRange,
                   "joint " + info.joint_names[i] + " target " + Deg(q_target_rad[i]) + " outside [" +
                       Deg(info.limits.lower_rad[i]) + ", " + Deg(info.limits.upper_rad[i]) + "]");
-  limiter_.SetTarget(q_target_rad);
+  if (config_.streaming) {
+    // feed-forward from the last two samples, if the previous one came within a few periods
+    const double gap = now_s - last_command_s_;
+    VecX v_ff = VecX::Zero(view_.Dof());
+    if (have_last_target_ && gap > 0 && gap < 3 * config_.stream_period_s) v_ff = (q_target_rad - last_target_) / gap;
+    limiter_.SetStreamTarget(q_target_rad, v_ff, config_.stream_period_s);
+    last_target_ = q_target_rad;
+    have_last_target_ = true;
+  } else {
+    limiter_.SetTarget(q_target_rad);
+  }
   last_command_s_ = now_s;
   armed_ = config_.command_timeout_s > 0;
   return PortStatus::kOk;

@@ -18,6 +18,11 @@ namespace teletwin {
 struct TwinRobotConfig {
   double command_timeout_s = 0;       // 0: watchdog off; else stop when no command for this long
   double speed_monitor_margin = 1.05; // measured joint speed above margin x limit raises an event
+  // streaming interface (like the RV-2A's real-time external control or UR servoj): joint
+  // commands are samples of a trajectory arriving every stream_period_s; the interpolator tracks
+  // them with velocity feed-forward instead of stopping on each. Off: point-to-point moves.
+  bool streaming = false;
+  double stream_period_s = 0.008;
   int ik_max_iterations = 200;        // for SendCartesian (damped least squares)
   double ik_tolerance_m = 1e-5;
 };
@@ -58,6 +63,8 @@ class TwinRobot : public RobotPort, public Plugin {
   JointMotionLimiter limiter_;
   EventLog* events_ = nullptr;
   double last_command_s_ = 0;
+  VecX last_target_;         // previous streamed sample (n)
+  bool have_last_target_ = false;
   bool armed_ = false;       // watchdog armed by the first command
   bool stopped_ = false;     // safety stop latched
   double max_speed_ratio_ = 0;

@@ -60,6 +60,10 @@ void ReadCommon(YamlMap& map, ScenarioConfig& s) {
     link->Number("timeout_s", s.link.timeout_s, 0, 60);
     link->Finish();
   }
+  if (auto controller = map.Map("controller")) {
+    controller->Choice("mode", s.controller_mode, {"point_to_point", "stream"});
+    controller->Finish();
+  }
   if (auto log = map.Map("log")) {
     log->Number("trajectory_rate_hz", s.trajectory_rate_hz, 0.1, 100000);
     log->Finish();

@@ -53,6 +53,7 @@ struct ScenarioConfig {
   double robot_cycle_s = 0.008;// the robot controller's command cycle
   std::vector<double> initial_q_deg;  // empty: the model's "home" keyframe
   LinkConfig link;
+  std::string controller_mode = "point_to_point";  // `controller.mode`: point_to_point or stream
   YAML::Node operator_spec;    // `operator:` map, read by the operator factory
   std::string operator_model = "none";
   std::vector<PluginSpec> plugins;

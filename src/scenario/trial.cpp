@@ -82,6 +82,8 @@ Trial::Trial(ScenarioConfig config) : config_(std::move(config)) {
 
   TwinRobotConfig tc;
   tc.command_timeout_s = c.link.timeout_s;
+  tc.streaming = c.controller_mode == "stream";
+  tc.stream_period_s = c.robot_cycle_s;
   twin_ = std::make_unique<TwinRobot>(m, d, &events_, tc);
   link_ = std::make_unique<LinkedRobotPort>(twin_.get(), c.link, c.seed, c.robot_cycle_s, &events_);
 

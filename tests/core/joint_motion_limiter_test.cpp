@@ -103,6 +103,54 @@ TEST(JointMotionLimiter, RetargetToCurrentPositionStaysFinite) {
   EXPECT_DOUBLE_EQ(lim.Position()[0], 0.5);
 }
 
+TEST(JointMotionLimiter, StreamTracksWithoutLagAndKeepsLimits) {
+  // a streamed sinusoid, one sample every 8 ms with its finite-difference velocity
+  const JointLimits l = MakeLimits();
+  const double dt = 1e-3, period = 0.008;
+  for (const double amplitude : {0.1, 3.0}) {  // 0.1: within every limit; 3.0 at 1 Hz asks for 18.8 rad/s
+    JointMotionLimiter lim(l);
+    lim.Reset(VecX::Zero(3));
+    VecX prev = VecX::Zero(3), v_prev = VecX::Zero(3);
+    double worst_slow = 0;
+    for (int k = 0; k < 4000; ++k) {
+      const double t = k * dt;
+      if (k % 8 == 0) {
+        VecX q(3);
+        for (int i = 0; i < 3; ++i)
+          q[i] = std::clamp(amplitude * std::sin(2 * M_PI * t) * l.upper_rad[i] / 3.0, l.lower_rad[i], l.upper_rad[i]);
+        lim.SetStreamTarget(q, k == 0 ? VecX::Zero(3) : VecX((q - prev) / period), period);
+        prev = q;
+      }
+      lim.Step(dt);
+      for (int i = 0; i < 3; ++i) {
+        ASSERT_LE(std::abs(lim.Velocity()[i]), l.max_speed_rad_s[i] + kExact);
+        ASSERT_LE(std::abs(lim.Velocity()[i] - v_prev[i]), l.max_accel_rad_s2[i] * dt + kExact);
+        ASSERT_GE(lim.Position()[i], l.lower_rad[i] - kExact);
+        ASSERT_LE(lim.Position()[i], l.upper_rad[i] + kExact);
+      }
+      v_prev = lim.Velocity();
+      // the slow stream is followed within one sample's travel once past the start
+      if (amplitude < 1 && t > 0.5) worst_slow = std::max(worst_slow, (lim.Position() - prev).cwiseAbs().maxCoeff());
+    }
+    if (amplitude < 1) EXPECT_LT(worst_slow, 0.1 * 2 * M_PI * period);  // < one period's motion at the peak speed
+  }
+}
+
+TEST(JointMotionLimiter, StreamThatStopsSettlesOnTheLastSample) {
+  JointMotionLimiter lim(MakeLimits());
+  lim.Reset(VecX::Zero(3));
+  const double period = 0.008;
+  VecX q = VecX::Zero(3);
+  for (int k = 0; k < 50; ++k) {  // a ramp at 0.5 rad/s, then silence
+    q = VecX::Constant(3, 0.5 * period * (k + 1));
+    lim.SetStreamTarget(q, VecX::Constant(3, 0.5), period);
+    for (int j = 0; j < 8; ++j) lim.Step(1e-3);
+  }
+  for (int j = 0; j < 3000; ++j) lim.Step(1e-3);
+  EXPECT_TRUE(lim.Position().isApprox(q, 1e-9));
+  EXPECT_EQ(lim.Velocity().norm(), 0.0);
+}
+
 TEST(JointLimits, FirstOutOfRange) {
   const JointLimits l = MakeLimits();
   EXPECT_EQ(l.FirstOutOfRange(Eigen::Vector3d(0, 0, 0)), -1);

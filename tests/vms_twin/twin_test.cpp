@@ -57,7 +57,7 @@ struct FollowResult {
 };
 
 // the VMS, a simulated subject and the task on the twin, with a link of the given delay
-FollowResult RunFollow(double delay_s, double jitter_s) {
+FollowResult RunFollow(double delay_s, double jitter_s, bool streaming = false) {
   ModelPtr model = LoadModel(kPositioningScene);
   mjModel* m = model.get();
   m->opt.timestep = 0.000355;
@@ -65,7 +65,10 @@ FollowResult RunFollow(double delay_s, double jitter_s) {
   mjData* d = data.get();
   mj_forward(m, d);
   EventLog events;
-  TwinRobot twin(m, d, &events);
+  TwinRobotConfig tc;
+  tc.streaming = streaming;
+  tc.stream_period_s = kCycleS;
+  TwinRobot twin(m, d, &events, tc);
   LinkConfig lc;
   lc.delay_s = delay_s;
   lc.jitter_s = jitter_s;
@@ -108,6 +111,20 @@ FollowResult RunFollow(double delay_s, double jitter_s) {
     if (rms < best) best = rms, r.best_shift = k, r.rms_deg = RadToDeg(rms), r.max_deg = RadToDeg(mx);
   }
   return r;
+}
+
+TEST(VmsOnTwin, StreamingInterfaceCutsTheTwinsLag) {
+  // the controller's streaming mode (controller.mode: stream) tracks theta_d with velocity
+  // feed-forward instead of stopping on each sample
+  const FollowResult p2p = RunFollow(0, 0, false);
+  const FollowResult stream = RunFollow(0, 0, true);
+  std::printf("point to point: lag %d cycles, rms %.3f deg; stream: lag %d cycles, rms %.3f deg, max %.3f deg\n",
+              p2p.best_shift, p2p.rms_deg, stream.best_shift, stream.rms_deg, stream.max_deg);
+  EXPECT_TRUE(stream.done);
+  EXPECT_GT(stream.motion_deg, 10.0);
+  EXPECT_LT(stream.best_shift, p2p.best_shift);
+  EXPECT_LE(stream.best_shift, 3);
+  EXPECT_LT(stream.rms_deg, p2p.rms_deg);
 }
 
 TEST(VmsOnTwin, TwinFollowsThetaDWithinTwoCyclesAtTheNearSite) {
