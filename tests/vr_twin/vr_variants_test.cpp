@@ -1,0 +1,41 @@
+// Seed 003 on the twin under other settings: a remote link in front of the robot, and the seed's
+// additive-Euler orientation form (eq. 7 as printed) next to the composed rotation.
+
+#include <gtest/gtest.h>
+
+#include "scenario/trial.h"
+
+namespace teletwin {
+namespace {
+
+TrialResult RunTask(const std::string& file, const std::vector<std::string>& sets) {
+  unsetenv("TELETWIN_DATA_DIR");
+  Trial trial(LoadScenario(DataPath(file), sets));
+  return trial.Run();
+}
+
+TEST(VrVariants, DelayedLinkStillSucceedsButTakesLonger) {
+  const TrialResult near = RunTask("scenarios/vr_pick_place_a.yaml", {});
+  const TrialResult remote = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05", "link.jitter_s=0.01"});
+  ASSERT_TRUE(near.success) << near.failure;
+  ASSERT_TRUE(remote.success) << remote.failure;
+  // the operator sees the robot 50-60 ms late each way and waits for it to settle at subgoals
+  EXPECT_GT(remote.metrics.at("task.task_time_s"), near.metrics.at("task.task_time_s") + 1.0);
+  EXPECT_EQ(remote.metrics.at("robot.safety_stops"), 0);
+}
+
+TEST(VrVariants, SeedEulerFormEqualsCompositionForTheOperatorsYawOnlyTurns) {
+  const TrialResult composed = RunTask("scenarios/vr_pick_place_c.yaml", {});
+  const TrialResult seed_form = RunTask("scenarios/vr_pick_place_c.yaml", {"plugins.0.orientation_mode=seed_euler_add"});
+  ASSERT_TRUE(composed.success) << composed.failure;
+  ASSERT_TRUE(seed_form.success) << seed_form.failure;
+  EXPECT_LE(seed_form.metrics.at("task.final_yaw_error_deg"), 10.0);
+  // the simulated operator turns the controller about the vertical only, from a level start; for
+  // such rotations eq. 7's Euler addition is exact (docs/SEED003.md), so the two trials coincide
+  // (where they differ, for tilted starts and large angles, is measured in tests/vr)
+  EXPECT_NEAR(seed_form.metrics.at("task.task_time_s"), composed.metrics.at("task.task_time_s"), 1e-9);
+  EXPECT_NEAR(seed_form.metrics.at("task.final_yaw_error_deg"), composed.metrics.at("task.final_yaw_error_deg"), 1e-6);
+}
+
+}  // namespace
+}  // namespace teletwin
