@@ -17,7 +17,7 @@ if [ "${#missing[@]}" -gt 0 ]; then
   echo "quickstart: installing ${missing[*]}"
   sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
   $sudo_cmd apt-get update
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y --no-install-recommends "${missing[@]}"
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y "${missing[@]}"
 fi
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
