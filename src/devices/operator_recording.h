@@ -48,6 +48,8 @@ class RecordingOperator : public OperatorDevice {
   DeviceStatus WriteForce(double now_s, const Vec3& f) override { return inner_->WriteForce(now_s, f); }
   const std::vector<OperatorFrame>& Frames() const { return frames_; }
   OperatorDevice* Inner() { return inner_.get(); }
+  // sizes the recording for n frames up front, so recording allocates nothing while running
+  void Reserve(size_t n) { frames_.reserve(n); }
 
  private:
   std::unique_ptr<OperatorDevice> inner_;

@@ -43,6 +43,9 @@ class LinkedRobotPort : public RobotPort, public Plugin {
   double next_state_s_ = 0;
   EventLog* events_;
   JointState latest_;
+  // scratch, reused every cycle so the link allocates nothing in steady state
+  Command command_, delivered_;
+  JointState sample_;
 };
 
 }  // namespace teletwin

@@ -94,6 +94,8 @@ Trial::Trial(ScenarioConfig config) : config_(std::move(config)) {
       throw ConfigError(NodeWhere(c.operator_spec["model"], &c.source, "operator.model") + ": key 'operator.model': '" +
                         c.operator_model + "' is not one of: " + Join(reg.OperatorModels()));
     operator_ = std::make_unique<RecordingOperator>((*f)(c, m));
+    // one frame per robot cycle is what the commanders read; a faster reader grows the buffer
+    operator_->Reserve(static_cast<size_t>(c.duration_s / c.robot_cycle_s) + 16);
   }
 
   TrialContext ctx{c, m, d, events_, *twin_, *link_, operator_.get(), operator_ ? operator_->Inner() : nullptr};
