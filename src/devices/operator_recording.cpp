@@ -22,7 +22,7 @@ std::string OperatorFramesToCsv(const std::vector<OperatorFrame>& frames) {
   for (int f = 0; f < 5; ++f) out += ",glove_left." + std::to_string(f);
   for (int f = 0; f < 5; ++f) out += ",glove_right." + std::to_string(f);
   out += ",buttons,trigger_left,trigger_right\n";
-  char buf[48];
+  char buf[96];  // two %.17g numbers and separators
   for (const auto& fr : frames) {
     std::snprintf(buf, sizeof(buf), "%.17g", fr.stamp_s);
     out += buf;
