@@ -6,13 +6,14 @@ namespace teletwin {
 
 // each seed's experiment registration, defined in its own scenario/*.cpp
 void RegisterVrPickPlaceExperiment();
+ExperimentInfo VmsPositioningExperiment();
 
 void RegisterBuiltinExperiments() {
   static bool done = false;
   if (done) return;
   done = true;
   RegisterVrPickPlaceExperiment();  // seed 003 (scenario/vr_pick_place.cpp)
-  ExperimentInfo VmsPositioningExperiment(); RegisterExperiment(VmsPositioningExperiment());  // seed 000 (scenario/vms_experiment.cpp)
+  RegisterExperiment(VmsPositioningExperiment());  // seed 000 (scenario/vms_experiment.cpp)
 }
 
 }  // namespace teletwin

@@ -129,13 +129,14 @@ std::unique_ptr<OperatorDevice> MakeReplayOperator(const ScenarioConfig& s, cons
 
 // each seed's registration function, defined in its own scenario/*.cpp
 void RegisterVrPickPlace(Registry& registry);
+void RegisterVms(Registry& registry);
 
 void RegisterBuiltins(Registry& registry) {
   registry.AddPlugin("joint_waypoints", MakeJointWaypoints);
   registry.AddOperator("scripted", MakeScriptedOperator);
   registry.AddOperator("replay", MakeReplayOperator);
   RegisterVrPickPlace(registry);  // seed 003 (scenario/vr_pick_place.cpp)
-  void RegisterVms(Registry&); RegisterVms(registry);  // seed 000 (scenario/vms_factories.cpp)
+  RegisterVms(registry);  // seed 000 (scenario/vms_factories.cpp)
 }
 
 }  // namespace teletwin

@@ -132,7 +132,9 @@ TEST(JointMotionLimiter, StreamTracksWithoutLagAndKeepsLimits) {
       // the slow stream is followed within one sample's travel once past the start
       if (amplitude < 1 && t > 0.5) worst_slow = std::max(worst_slow, (lim.Position() - prev).cwiseAbs().maxCoeff());
     }
-    if (amplitude < 1) EXPECT_LT(worst_slow, 0.1 * 2 * M_PI * period);  // < one period's motion at the peak speed
+    if (amplitude < 1) {
+      EXPECT_LT(worst_slow, 0.1 * 2 * M_PI * period);  // < one period's motion at the peak speed
+    }
   }
 }
 

@@ -154,7 +154,9 @@ TEST(Fig44, TwoHandsSettleWhereTheResultantTorqueIsZero) {
   for (int j = 0; j < 6; ++j) {
     const double q = o.theta_d_rad[j];
     const bool at_limit = std::abs(q - lim.lower_rad[j]) < 1e-9 || std::abs(q - lim.upper_rad[j]) < 1e-9;
-    if (!at_limit) EXPECT_LT(std::abs(o.tau_Nm[j]), 2e-3) << "joint " << j + 1;
+    if (!at_limit) {
+      EXPECT_LT(std::abs(o.tau_Nm[j]), 2e-3) << "joint " << j + 1;
+    }
   }
   EXPECT_LT(o.theta_d_dot_rad_s.norm(), 1e-3);
   // each hand's own eq. 2.4 torque is far from zero: the equilibrium is a balance, not slack
@@ -258,7 +260,9 @@ TEST(JacobianGlue, MjJacMatchesFiniteDifferencesOfTheTwinKinematics) {
       const Vec3 pm = kin.LinkPoses()[link] * p_Link;
       const Vec3 fd = (pp - pm) / (2 * kH);
       worst = std::max(worst, (fd - J.col(i)).norm());
-      if (i >= link) EXPECT_EQ(J.col(i).norm(), 0.0) << "joint " << i + 1 << " cannot move link " << link;
+      if (i >= link) {
+        EXPECT_EQ(J.col(i).norm(), 0.0) << "joint " << i + 1 << " cannot move link " << link;
+      }
     }
   }
   EXPECT_LT(worst, kTol);
