@@ -19,12 +19,6 @@
 namespace teletwin::importer::test {
 namespace {
 
-// single-precision-free path (text with 10 significant digits): far below the 0.1 mm asked for
-constexpr double kFlangePosTol_m = 1e-4;
-constexpr double kFlangeAxisTol_deg = 0.01;
-constexpr int kConfigurations = 200;
-// values pass through "%.10g" text, so they agree to ~1e-10 relative
-constexpr double kTextTol = 1e-8;
 
 // one revolute joint of a product-of-exponentials description, at the zero configuration
 struct Screw {

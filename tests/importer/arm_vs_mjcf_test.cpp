@@ -20,12 +20,6 @@
 namespace teletwin::importer::test {
 namespace {
 
-// the tolerances: flange position 0.1 mm, flange axes 0.01 deg
-constexpr double kFlangePosTol_m = 1e-4;
-constexpr double kFlangeAxisTol_deg = 0.01;
-constexpr int kConfigurations = 200;
-// numbers pass through "%.12g" (URDF) and "%.10g" (MJCF) text: agreement to ~1e-9 relative
-constexpr double kTextTol = 1e-8;
 // the MJCF rounds the inertia of link6 + gripper body to 2-3 digits; the URDF copies those digits
 constexpr double kInertiaTol = 1e-8;
 

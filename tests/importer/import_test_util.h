@@ -17,6 +17,14 @@ namespace teletwin::importer::test {
 
 namespace fs = std::filesystem;
 
+// the tolerances for an imported arm: flange position 0.1 mm, flange axes 0.01 deg, at
+// 200 seeded configurations
+constexpr double kFlangePosTol_m = 1e-4;
+constexpr double kFlangeAxisTol_deg = 0.01;
+constexpr int kConfigurations = 200;
+// numbers pass through "%.12g" (URDF) and "%.10g" (MJCF) text: agreement to ~1e-9 relative
+constexpr double kTextTol = 1e-8;
+
 // a fresh, empty folder under the build tree for one test's outputs; the running test's own name
 // is part of the path, so tests that ctest runs in parallel processes never share a folder
 inline fs::path OutDir(const std::string& name) {
