@@ -11,12 +11,12 @@
 #include <cstdio>
 #include <map>
 
-#include "devices/vms/jog_operator.h"
-#include "plugins/vms/jog_plugin.h"
-#include "plugins/vms/task_monitor.h"
-#include "plugins/vms/vms_plugin.h"
+#include "seeds/seed000/jog_operator.h"
+#include "seeds/seed000/jog_plugin.h"
+#include "seeds/seed000/task_monitor.h"
+#include "seeds/seed000/vms_plugin.h"
 #include "scenario/trial.h"
-#include "scenario/vms_factories.h"
+#include "seeds/seed000/vms_factories.h"
 
 namespace {
 using namespace teletwin;
@@ -45,16 +45,13 @@ class NullPort : public RobotPort {
   }
   std::string Name() const override { return "null"; }
   const RobotInfo& Info() const override { return view_.Info(); }
-  PortStatus SendJoint(double, const VecX& q) override {
-    state_.q_rad = q;  // the robot follows at once
+  PortStatus Send(double, const RobotCommand& c) override {
+    if (const auto* j = std::get_if<JointServo>(&c)) state_.q_rad = j->q_rad;  // the robot follows at once
     return PortStatus::kOk;
   }
-  PortStatus SendCartesian(double, const Pose&) override { return PortStatus::kUnsupported; }
-  PortStatus SendGripper(double, double) override { return PortStatus::kOk; }
-  PortStatus Read(double, JointState& out) override {
-    out = state_;
-    return PortStatus::kOk;
-  }
+  using RobotPort::Read;
+  PortStatus Read(double) override { return PortStatus::kOk; }
+  const JointState& State() const override { return state_; }
 
  private:
   RobotView view_;

@@ -9,10 +9,10 @@
 #include <numbers>
 
 #include "core/random.h"
-#include "core/vr/median_filter.h"
-#include "core/vr/pose_delta_mapping.h"
-#include "core/vr/rotations.h"
-#include "core/vr/ur5_ik.h"
+#include "seeds/seed003/pure/median_filter.h"
+#include "seeds/seed003/pure/pose_delta_mapping.h"
+#include "seeds/seed003/pure/rotations.h"
+#include "robots/ur5/ur5_ik.h"
 
 using namespace teletwin;
 using namespace teletwin::vr;

@@ -6,8 +6,8 @@
 #include <chrono>
 #include <filesystem>
 
-#include "core/vr/movel.h"
-#include "core/vr/pose_delta_mapping.h"
+#include "robots/ur5/movel.h"
+#include "seeds/seed003/pure/pose_delta_mapping.h"
 #include "scenario/trial.h"
 
 namespace {

@@ -17,3 +17,18 @@ function(teletwin_layer name dir)
   target_link_libraries(teletwin_${name} PUBLIC ${ARGN})
   set_property(GLOBAL APPEND PROPERTY TELETWIN_LAYERS teletwin_${name})
 endfunction()
+
+# teletwin_module(NAME SOURCES... LINKS DEPS...): a static library from explicit sources (a seed
+# module's or the modules list's), include root src/, alias teletwin::NAME, installed and exported.
+function(teletwin_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LINKS")
+  add_library(teletwin_${name} STATIC ${arg_UNPARSED_ARGUMENTS})
+  add_library(teletwin::${name} ALIAS teletwin_${name})
+  set_target_properties(teletwin_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(teletwin_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/teletwin>)
+  target_link_libraries(teletwin_${name} PUBLIC ${arg_LINKS})
+  set_property(GLOBAL APPEND PROPERTY TELETWIN_LAYERS teletwin_${name})
+endfunction()

@@ -28,23 +28,17 @@ filter:                            # sec. III: "Median mean filtering method" ag
   window: 11                       # not in the seed: samples (odd); latency (N-1)/2 = 5 samples = 55.6 ms at 90 Hz
   trim: 1                          # samples dropped at each end; (window-1)/2 gives the plain median
 
+movel:                             # sec. II.B: every target is sent "with movel command by URScript": movel(p, a, v)
+  tool_speed_m_s: 0.25             # not in the seed: URScript movel default v
+  tool_accel_m_s2: 1.2             # not in the seed: URScript movel default a
+
 robot:
-  model: ur5                       # sec. II.A
+  model: ur5                       # sec. II.A; the UR5's numbers (DH, joint ranges and speeds) are its robot
+                                   # module's (src/robots/ur5), the controller emulation's tool angular limits
+                                   # (1 rad/s, 4 rad/s^2, not in the seed: chosen) are the UR emulation's defaults
   pose_format: rotation_vector     # sec. II.B: p_g = (x, y, z, rcx, rcy, rcz), eqs. 2, 3, 8
   command: movel                   # sec. II.B: "send the desired position to robot controller with movel command by URScript"
   control_period_ms: 8             # not in the seed: UR CB3 controller, 125 Hz
-  movel:
-    tool_speed_m_s: 0.25           # not in the seed: URScript movel default v
-    tool_accel_m_s2: 1.2           # not in the seed: URScript movel default a
-    tool_angular_speed_deg_s: 57.3 # not in the seed: 1 rad/s, chosen
-    tool_angular_accel_deg_s2: 229.2  # not in the seed: 4 rad/s^2, chosen
-    blend_radius_m: 0.0            # not in the seed: movel default r
-  joint_speed_limit_deg_s: 180     # not in the seed: UR5 joint speed limit
-  joint_range_deg: [-360, 360]     # not in the seed: UR5 joint ranges (all six joints)
-  dh:                              # not in the seed: Universal Robots' published UR5 DH table (standard DH, flange = frame 6)
-    d_m: [0.089159, 0.0, 0.0, 0.10915, 0.09465, 0.0823]
-    a_m: [0.0, -0.425, -0.39225, 0.0, 0.0, 0.0]
-    alpha_deg: [90, 0, 0, 90, -90, 0]
 
 cameras:                           # sec. II.A: two USB cameras, side and top of the UR5, streamed to the headset
   count: 2

@@ -1,23 +1,37 @@
 # Each layer of src/ is a library target with a namespace alias (see docs/ARCHITECTURE.md).
 # Sources are globbed per layer so a new file needs no edit here.
 
-# core: the seed algorithms as pure code; Eigen only. MuJoCo must not leak in here.
+# a layer that must stay free of MuJoCo (pure code: Eigen and core only)
+function(teletwin_check_pure target)
+  get_target_property(links ${target} LINK_LIBRARIES)
+  if(links MATCHES "mujoco")
+    message(FATAL_ERROR "${target} must not link MuJoCo")
+  endif()
+endfunction()
+
+# core: generic pure algorithms and vocabulary types; Eigen only
 teletwin_layer(core core Eigen3::Eigen)
-get_target_property(core_links teletwin_core LINK_LIBRARIES)
-if(core_links MATCHES "mujoco")
-  message(FATAL_ERROR "teletwin_core must not link MuJoCo")
-endif()
-# twin: MuJoCo ownership, robot view, multi-rate loop
-teletwin_layer(twin twin teletwin::core mujoco::mujoco)
-# robots: the robot seam (twin robot, controller emulation)
-teletwin_layer(robots robots teletwin::twin)
-# devices: the operator seam (scripted operator models, replay)
-teletwin_layer(devices devices teletwin::core yaml-cpp)
+teletwin_check_pure(teletwin_core)
+# robots: the robot seam (RobotPort, typed commands, the link) and one module per robot
+# (robots/<id>/: its numbers, kinematics, controller emulation, drivers); pure
+teletwin_layer(robots robots teletwin::core)
+teletwin_check_pure(teletwin_robots)
+# twin: MuJoCo ownership, robot view, multi-rate loop, the twin robot (robot driver `twin`)
+teletwin_layer(twin twin teletwin::robots mujoco::mujoco)
+# devices: the operator seam (OperatorDevice, OperatorFeedback, scripted operator, replay); pure
+teletwin_layer(devices devices teletwin::core)
+teletwin_check_pure(teletwin_devices)
 # importer: URDF + meshes -> MJCF
 teletwin_layer(importer importer teletwin::twin urdfdom::urdfdom_model assimp::assimp)
-# plugins: interaction methods wired into the loop
-# (plugins draw their own overlays, so they see render/overlay.h; teletwin::render is defined in
-# render/, after this folder, and resolved when CMake generates)
-teletwin_layer(plugins plugins teletwin::twin teletwin::robots teletwin::devices teletwin::render)
-# scenario: YAML -> composed trial, tasks, metrics, runner, experiments
-teletwin_layer(scenario scenario teletwin::plugins yaml-cpp nlohmann_json::nlohmann_json)
+# plugins: generic interaction plugins on the loop (overlay types are the light core/overlay.h)
+teletwin_layer(plugins plugins teletwin::twin teletwin::devices)
+# scenario: YAML -> composed trial, the registry, result files, video capture, experiment tables
+# (teletwin::render is defined in render/, after this folder, and resolved when CMake generates)
+teletwin_layer(scenario scenario teletwin::plugins teletwin::render yaml-cpp nlohmann_json::nlohmann_json)
+# seeds: one module per seed (src/seeds/<name>/)
+add_subdirectory(seeds)
+# modules: the registry with every module registered (teletwin::modules links them all)
+get_property(teletwin_seed_targets GLOBAL PROPERTY TELETWIN_LAYERS)
+list(FILTER teletwin_seed_targets INCLUDE REGEX "^teletwin_seed")
+file(GLOB modules_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/modules/*.cpp)
+teletwin_module(modules ${modules_srcs} LINKS teletwin::scenario ${teletwin_seed_targets})

@@ -11,16 +11,16 @@ namespace teletwin::app {
 namespace {
 
 int RunExperiment(const std::vector<std::string>& argv) {
-  RegisterBuiltinExperiments();
+  const Registry& registry = Registry::Instance();
   Args a(argv, {"--subjects", "--trials", "--seed", "--out"}, {"--quiet"}, {"--set"});
   if (a.Positional().size() != 1) {
     std::string names;
-    for (const auto& [n, e] : Experiments()) names += "\n  " + n + ": " + e.summary;
+    for (const auto& n : registry.Experiments()) names += "\n  " + n + ": " + registry.Experiment(n)->summary;
     throw UsageError("expected one experiment NAME; known:" + (names.empty() ? std::string(" none") : names));
   }
   const std::string name = a.Positional()[0];
-  auto it = Experiments().find(name);
-  if (it == Experiments().end()) throw UsageError("unknown experiment '" + name + "'");
+  const ExperimentInfo* experiment = registry.Experiment(name);
+  if (!experiment) throw UsageError("unknown experiment '" + name + "'");
   ExperimentOptions o;
   if (auto v = a.Int("--subjects")) o.subjects = static_cast<int>(*v);
   if (auto v = a.Int("--trials")) o.trials = static_cast<int>(*v);
@@ -33,7 +33,7 @@ int RunExperiment(const std::vector<std::string>& argv) {
   o.out_dir = a.ValueOr("--out", "results/" + name);
   o.overrides = a.All("--set");
   o.quiet = a.Flag("--quiet");
-  const auto records = it->second.run(o);
+  const auto records = experiment->run(o, registry);
   const std::string table = WriteExperimentTables(o.out_dir, name, o, records);
   std::cout << table << "tables in " << o.out_dir << " (trials.csv, summary.csv, summary.json)\n";
   return 0;

@@ -1,27 +1,22 @@
 #pragma once
-// Subcommand registry of the `teletwin` command line. Each app/cmd_*.cpp defines one command and
-// registers it with a static CommandRegistrar; main() dispatches on the first argument.
+// Subcommands of the `teletwin` command line. Each app/cmd_*.cpp defines one command and registers
+// it with a static CommandRegistrar; main() dispatches on the first argument.
 
 #include <functional>
 #include <map>
 #include <string>
+#include <stdexcept>
 #include <vector>
+
+#include "scenario/registry.h"
 
 namespace teletwin::app {
 
-// One subcommand: its name, a one-line summary, a usage text, and its entry point, which gets the
-// arguments after the subcommand name and returns the process exit code.
-struct Command {
-  std::string name;
-  std::string summary;
-  std::string usage;
-  std::function<int(const std::vector<std::string>& args)> run;
-};
+// a subcommand (scenario/registry.h: name, summary, usage, entry point); commands live in the one
+// Registry with everything else a user can name
+using Command = CommandInfo;
 
-// all registered commands, by name
-std::map<std::string, Command>& Commands();
-
-// registers a command at static-initialisation time
+// registers a command of this executable at static-initialisation time (Registry::AddCommand)
 struct CommandRegistrar {
   explicit CommandRegistrar(Command command);
 };

@@ -10,14 +10,8 @@
 
 namespace teletwin::app {
 
-std::map<std::string, Command>& Commands() {
-  static std::map<std::string, Command> commands;
-  return commands;
-}
-
 CommandRegistrar::CommandRegistrar(Command command) {
-  std::string name = command.name;
-  Commands().emplace(std::move(name), std::move(command));
+  teletwin::Registry::Instance().AddCommand(std::move(command), "teletwin (src/app)");
 }
 
 namespace {
@@ -26,7 +20,7 @@ void PrintHelp() {
   std::cout << "teletwin " << TELETWIN_VERSION
             << ": digital twin and test bench for robot teleoperation\n\n"
                "usage: teletwin COMMAND [ARGS...]\n\ncommands:\n";
-  for (const auto& [name, command] : Commands()) {
+  for (const auto& [name, command] : teletwin::Registry::Instance().Commands()) {
     std::printf("  %-12s %s\n", name.c_str(), command.summary.c_str());
   }
   std::cout << "\n`teletwin COMMAND --help` shows a command's usage; `teletwin --version` the version.\n";
@@ -46,13 +40,13 @@ int main(int argc, char** argv) {
     std::cout << "teletwin " << TELETWIN_VERSION << "\n";
     return 0;
   }
-  auto it = Commands().find(args[0]);
-  if (it == Commands().end()) {
+  const Command* found = teletwin::Registry::Instance().Command(args[0]);
+  if (!found) {
     std::cerr << "teletwin: unknown command '" << args[0] << "'\n";
     PrintHelp();
     return 2;
   }
-  const Command& command = it->second;
+  const Command& command = *found;
   std::vector<std::string> rest(args.begin() + 1, args.end());
   for (const auto& a : rest) {
     if (a == "--help" || a == "-h") {

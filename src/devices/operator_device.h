@@ -1,13 +1,16 @@
 #pragma once
 // The operator seam: everything an operator end produces (poses of tracked points, glove flexion,
-// buttons and triggers) and what it can take back (a force for a haptic device). Scripted
-// operator models, recorded replays and real drivers all implement OperatorDevice.
+// buttons and triggers) and what flows back to it (OperatorFeedback: a force for a haptic device,
+// the scene as a display shows it to an operator model). Scripted operator models, recorded
+// replays and real drivers all implement OperatorDevice.
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "core/types.h"
+#include "devices/operator_feedback.h"
 
 namespace teletwin {
 
@@ -55,8 +58,11 @@ class OperatorDevice {
   virtual std::string Name() const = 0;
   // the sample at time now_s (scripted models) or the latest one (real devices)
   virtual DeviceStatus Read(double now_s, OperatorFrame& out) = 0;
-  // a force (N) to render on a haptic device, in the tracker frame
-  virtual DeviceStatus WriteForce(double now_s, const Vec3& f_Tracker_N) { return DeviceStatus::kUnsupported; }
+  // what the loop sends back every robot cycle (the trial's one feedback channel): a haptic device
+  // renders `force`, an operator model perceives the scene; kUnsupported when it takes nothing
+  virtual DeviceStatus Feedback(double now_s, const OperatorFeedback& feedback) { return DeviceStatus::kUnsupported; }
+  // the device's metrics at the end of a trial (names prefixed "operator.")
+  virtual void ReportMetrics(std::map<std::string, double>& metrics) const {}
 };
 
 }  // namespace teletwin

@@ -1,5 +1,6 @@
 #include "devices/operator_recording.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -109,6 +110,102 @@ DeviceStatus ReplayOperator::Read(double now_s, OperatorFrame& out) {
   while (cursor_ + 1 < frames_.size() && frames_[cursor_ + 1].stamp_s <= now_s) ++cursor_;
   out = frames_[cursor_];
   return DeviceStatus::kOk;
+}
+
+}  // namespace teletwin
+
+namespace teletwin {
+
+std::string FeedbackToCsv(const FeedbackRecord& r) {
+  std::string out = "# teletwin feedback v1\ntime_s";
+  for (const auto& n : r.names) out += "," + n;
+  out += "\n";
+  char buf[32];
+  const size_t n = r.names.size();
+  for (size_t row = 0; row < r.Rows(); ++row) {
+    std::snprintf(buf, sizeof(buf), "%.17g", r.stamps_s[row]);
+    out += buf;
+    for (size_t c = 0; c < n; ++c) {
+      std::snprintf(buf, sizeof(buf), ",%.17g", r.values[row * n + c]);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+FeedbackRecord ReadFeedbackCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open feedback recording '" + path + "'");
+  FeedbackRecord r;
+  std::string line;
+  int lineno = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    const std::string where = path + ":" + std::to_string(lineno);
+    if (!header) {
+      if (line.rfind("time_s", 0) != 0) throw std::runtime_error(where + ": expected the time_s header");
+      size_t pos = line.find(',');
+      while (pos != std::string::npos) {
+        const size_t next = line.find(',', pos + 1);
+        r.names.push_back(line.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1));
+        pos = next;
+      }
+      header = true;
+      continue;
+    }
+    const char* p = line.c_str();
+    size_t col = 0;
+    while (*p) {
+      char* end = nullptr;
+      const double x = std::strtod(p, &end);
+      if (end == p) throw std::runtime_error(where + ": column " + std::to_string(col + 1) + " is not a number");
+      if (col == 0) {
+        if (!r.stamps_s.empty() && x <= r.stamps_s.back()) throw std::runtime_error(where + ": time_s does not increase");
+        r.stamps_s.push_back(x);
+      } else {
+        r.values.push_back(x);
+      }
+      ++col;
+      p = *end == ',' ? end + 1 : end;
+    }
+    if (col != r.names.size() + 1)
+      throw std::runtime_error(where + ": " + std::to_string(col) + " columns, expected " + std::to_string(r.names.size() + 1));
+  }
+  if (!header) throw std::runtime_error(path + ": no time_s header");
+  return r;
+}
+
+DeviceStatus ReplayOperator::Feedback(double now_s, const OperatorFeedback& feedback) {
+  if (expected_.Rows() == 0) return DeviceStatus::kUnsupported;
+  if (column_of_.size() != feedback.Size()) {
+    column_of_.assign(feedback.Size(), -1);
+    for (size_t i = 0; i < feedback.Size(); ++i)
+      for (size_t c = 0; c < expected_.names.size(); ++c)
+        if (expected_.names[c] == feedback.Names()[i]) column_of_[i] = static_cast<int>(c);
+  }
+  while (expected_cursor_ < expected_.Rows() && expected_.stamps_s[expected_cursor_] < feedback.stamp_s) ++expected_cursor_;
+  if (expected_cursor_ >= expected_.Rows() || expected_.stamps_s[expected_cursor_] != feedback.stamp_s) {
+    ++unmatched_;
+    return DeviceStatus::kOk;
+  }
+  const size_t n = expected_.names.size();
+  for (size_t i = 0; i < feedback.Size(); ++i) {
+    if (column_of_[i] < 0) continue;
+    const double diff = std::abs(feedback.Get(static_cast<int>(i)) - expected_.values[expected_cursor_ * n + column_of_[i]]);
+    if (!(diff <= max_diff_)) max_diff_ = diff;  // NaN counts as a difference
+  }
+  ++compared_;
+  return DeviceStatus::kOk;
+}
+
+void ReplayOperator::ReportMetrics(std::map<std::string, double>& metrics) const {
+  if (expected_.Rows() == 0) return;
+  metrics["operator.feedback_rows_compared"] = static_cast<double>(compared_);
+  metrics["operator.feedback_rows_unmatched"] = static_cast<double>(unmatched_);
+  metrics["operator.feedback_max_abs_diff"] = max_diff_;
 }
 
 }  // namespace teletwin

@@ -20,9 +20,11 @@ class ScriptedOperator : public OperatorDevice {
   explicit ScriptedOperator(std::vector<OperatorKeyframe> keyframes, std::string name = "scripted");
   std::string Name() const override { return name_; }
   DeviceStatus Read(double now_s, OperatorFrame& out) override;
-  // the last force written (for tests and logs)
-  DeviceStatus WriteForce(double now_s, const Vec3& f_Tracker_N) override {
-    last_force_ = f_Tracker_N;
+  // keeps the last force fed back (channel `force`, for tests and logs)
+  DeviceStatus Feedback(double now_s, const OperatorFeedback& feedback) override {
+    const int f = feedback.Find3(kFeedbackForce);
+    if (f < 0) return DeviceStatus::kUnsupported;
+    last_force_ = feedback.Get3(f);
     return DeviceStatus::kOk;
   }
   const Vec3& LastForce() const { return last_force_; }

@@ -19,7 +19,8 @@ PluginStatus JointWaypoints::Update(TickContext& ctx) {
     sent_ = true;
     return PluginStatus::kContinue;
   }
-  if (port_->Read(ctx.time_s, state_) != PortStatus::kOk || !state_.valid) return PluginStatus::kContinue;
+  state_ = port_->State();  // taken in by the loop this cycle
+  if (!state_.valid) return PluginStatus::kContinue;
   const double err = (state_.q_rad - target).cwiseAbs().maxCoeff();
   const double speed = state_.qd_rad.cwiseAbs().maxCoeff();
   if (reached_at_s_ < 0) {

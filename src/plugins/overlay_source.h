@@ -5,8 +5,8 @@
 
 #include <optional>
 
-#include "render/camera_spec.h"
-#include "render/overlay.h"
+#include "core/camera_spec.h"
+#include "core/overlay.h"
 
 namespace teletwin {
 

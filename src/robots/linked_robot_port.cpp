@@ -2,50 +2,38 @@
 
 namespace teletwin {
 
-LinkedRobotPort::LinkedRobotPort(RobotPort* inner, LinkConfig config, uint64_t seed, double state_period_s,
+LinkedRobotPort::LinkedRobotPort(RobotPort* robot_end, LinkConfig config, uint64_t seed, double state_period_s,
                                  EventLog* events)
-    : inner_(inner), commands_(config, seed, "link/commands"), states_(config, seed, "link/states"),
+    : inner_(robot_end), commands_(config, seed, "link/commands"), states_(config, seed, "link/states"),
       state_period_s_(state_period_s), events_(events) {}
 
-PortStatus LinkedRobotPort::SendJoint(double now_s, const VecX& q_target_rad) {
-  // assign into the scratch command's own vector (no allocation for a vector of the same size)
-  if (auto* q = std::get_if<VecX>(&command_)) *q = q_target_rad;
-  else command_ = q_target_rad;
-  commands_.Send(now_s, command_);
+PortStatus LinkedRobotPort::Activate(double now_s) {
+  const PortStatus s = inner_->Activate(now_s);
+  if (inner_->Read(now_s) != PortStatus::kFault) latest_ = inner_->State();
+  return s;
+}
+
+PortStatus LinkedRobotPort::Send(double now_s, const RobotCommand& command) {
+  commands_.Send(now_s, command);
   return PortStatus::kOk;
 }
 
-PortStatus LinkedRobotPort::SendCartesian(double now_s, const Pose& X_BaseFlange) {
-  command_ = X_BaseFlange;
-  commands_.Send(now_s, command_);
-  return PortStatus::kOk;
-}
-
-PortStatus LinkedRobotPort::SendGripper(double now_s, double opening_m) {
-  command_ = GripperCommand{opening_m};
-  commands_.Send(now_s, command_);
-  return PortStatus::kOk;
-}
-
-PortStatus LinkedRobotPort::Read(double now_s, JointState& out) {
+PortStatus LinkedRobotPort::Read(double now_s) {
   states_.ReceiveLatest(now_s, latest_);
-  if (!latest_.valid) return PortStatus::kNoData;
-  out = latest_;
-  return PortStatus::kOk;
+  return latest_.valid ? PortStatus::kOk : PortStatus::kNoData;
 }
 
-PluginStatus LinkedRobotPort::Update(TickContext& ctx) {
-  // deliver every command that has arrived; the inner port records its own refusals
-  while (commands_.Receive(ctx.time_s, delivered_)) {
-    if (auto* q = std::get_if<VecX>(&delivered_)) inner_->SendJoint(ctx.time_s, *q);
-    else if (auto* X = std::get_if<Pose>(&delivered_)) inner_->SendCartesian(ctx.time_s, *X);
-    else inner_->SendGripper(ctx.time_s, std::get<GripperCommand>(delivered_).opening_m);
-  }
-  if (ctx.time_s + 1e-12 >= next_state_s_) {
+PortStatus LinkedRobotPort::Advance(double now_s) {
+  // deliver every command that has arrived; the robot end records its own refusals
+  while (commands_.Receive(now_s, delivered_)) inner_->Send(now_s, delivered_);
+  if (now_s + 1e-12 >= next_state_s_) {
     next_state_s_ += state_period_s_;
-    if (inner_->Read(ctx.time_s, sample_) != PortStatus::kFault) states_.Send(ctx.time_s, sample_);
+    if (inner_->Read(now_s) != PortStatus::kFault) {
+      sample_ = inner_->State();
+      states_.Send(now_s, sample_);
+    }
   }
-  return PluginStatus::kContinue;
+  return PortStatus::kOk;
 }
 
 }  // namespace teletwin

@@ -11,8 +11,20 @@ const char* ToString(PortStatus s) {
     case PortStatus::kNoData: return "no_data";
     case PortStatus::kFault: return "fault";
     case PortStatus::kSafetyStop: return "safety_stop";
+    case PortStatus::kInactive: return "inactive";
   }
   return "unknown";
+}
+
+const char* CommandName(const RobotCommand& c) {
+  struct Name {
+    const char* operator()(const JointMove&) const { return "joint_move"; }
+    const char* operator()(const JointServo&) const { return "joint_servo"; }
+    const char* operator()(const LinearMove&) const { return "linear_move"; }
+    const char* operator()(const GripperMove&) const { return "gripper"; }
+    const char* operator()(const Hold&) const { return "hold"; }
+  };
+  return std::visit(Name{}, c);
 }
 
 }  // namespace teletwin

@@ -1,12 +1,20 @@
 #pragma once
-// The robot seam: everything that commands a robot talks to a RobotPort, whether the robot is the
-// MuJoCo twin, a twin behind a simulated network link, or a real controller driver. Like a
-// ros2_control hardware component, every call returns a status and never throws in the loop.
+// The robot seam: everything that commands a robot talks to a RobotPort, whether the robot end is
+// the MuJoCo twin behind a simulated network link or a real controller's driver. As a ros2_control
+// hardware component, a port has a lifecycle (Configure, Activate, Deactivate) and one pair per
+// robot cycle, scheduled by the loop: Read (state in) before the commanders run, Write (commands
+// out) after them. Commands are typed, as a real controller's interface is: a joint target, one
+// sample of a joint stream, a Cartesian line move with its speed and acceleration, the gripper, a
+// hold. Every call returns a status and never throws in the loop.
+//
+// Pure code (Eigen only): drivers for real controllers implement this without MuJoCo.
 
+#include <map>
 #include <string>
+#include <variant>
 
 #include "core/types.h"
-#include "twin/robot_view.h"
+#include "robots/robot_info.h"
 
 namespace teletwin {
 
@@ -16,8 +24,9 @@ enum class PortStatus {
   kRefusedInvalid,   // wrong size, NaN or inf, unreachable pose
   kUnsupported,      // the port cannot do this kind of command
   kNoData,           // nothing new to read (e.g. a link that lost the packet)
-  kFault,            // device or driver fault
+  kFault,            // device or driver fault (ends the trial)
   kSafetyStop,       // the robot is stopped by a safety function
+  kInactive,         // the port is not active (before Activate, after Deactivate)
 };
 
 const char* ToString(PortStatus s);
@@ -29,7 +38,31 @@ struct JointState {
   VecX qd_rad;          // joint velocities (n)
   double gripper_m = 0; // finger position (m)
   bool valid = false;
+  bool safety_stop = false;  // the robot end was stopped by a safety function when sampled
 };
+
+// the typed commands of a robot end (what a real network carries: URScript movel/servoj, an MXT
+// joint packet, an RSI correction)
+struct JointMove {    // point-to-point joint target; the controller moves there under its limits
+  VecX q_rad;
+};
+struct JointServo {   // one sample of a streamed joint trajectory (servoj, MXT, RSI), every cycle
+  VecX q_rad;
+};
+struct LinearMove {   // Cartesian line of the flange in the base frame (URScript movel(p, a, v))
+  Pose X_BaseFlange = Pose::Identity();
+  double speed_m_s = 0.25;   // v: tool speed along the line
+  double accel_m_s2 = 1.2;   // a: tool acceleration
+  bool stream = false;       // true: replaces the running move and carries its speed (one per cycle)
+};
+struct GripperMove {  // finger target (m, 0 = closed)
+  double opening_m = 0;
+};
+struct Hold {};       // stop where the robot is (decelerating a running move)
+
+using RobotCommand = std::variant<JointMove, JointServo, LinearMove, GripperMove, Hold>;
+// "joint_move", "joint_servo", "linear_move", "gripper", "hold"
+const char* CommandName(const RobotCommand& c);
 
 class RobotPort {
  public:
@@ -37,14 +70,51 @@ class RobotPort {
   virtual std::string Name() const = 0;
   // the arm's joints and limits
   virtual const RobotInfo& Info() const = 0;
-  // joint position target (n, rad); the controller moves there under its speed limits
-  virtual PortStatus SendJoint(double now_s, const VecX& q_target_rad) = 0;
-  // flange pose target in the robot base frame; the controller solves the IK
-  virtual PortStatus SendCartesian(double now_s, const Pose& X_BaseFlange) = 0;
-  // gripper finger target (m, 0 = closed)
-  virtual PortStatus SendGripper(double now_s, double opening_m) = 0;
-  // latest joint state
-  virtual PortStatus Read(double now_s, JointState& out) = 0;
+
+  // lifecycle: Configure connects (before the trial), Activate makes commands take effect (at the
+  // start; the state is readable from then on), Deactivate holds the robot (at the end)
+  virtual PortStatus Configure() { return PortStatus::kOk; }
+  virtual PortStatus Activate(double now_s) { return PortStatus::kOk; }
+  virtual PortStatus Deactivate(double now_s) { return PortStatus::kOk; }
+
+  // once per robot cycle, before the commanders: takes in the newest state (State() afterwards)
+  virtual PortStatus Read(double now_s) = 0;
+  // once per robot cycle, after the commanders: sends what Send() staged this cycle
+  virtual PortStatus Write(double now_s) { return PortStatus::kOk; }
+  // the state taken in by the last Read (valid false before the first)
+  virtual const JointState& State() const = 0;
+
+  // stages a command for this cycle (a port without cycle I/O acts at once); checks what it can
+  // check locally (sizes, finite numbers, ranges) and refuses with a status
+  virtual PortStatus Send(double now_s, const RobotCommand& command) = 0;
+
+  // shorthands
+  PortStatus SendJoint(double now_s, const VecX& q_target_rad) { return Send(now_s, JointMove{q_target_rad}); }
+  PortStatus SendGripper(double now_s, double opening_m) { return Send(now_s, GripperMove{opening_m}); }
+  // the latest state in one call (Read then State), for commanders outside the loop and tests
+  PortStatus Read(double now_s, JointState& out) {
+    const PortStatus s = Read(now_s);
+    out = State();
+    return s;
+  }
+};
+
+// A simulated robot end's process that advances with simulated time: a link delivering what has
+// arrived, a controller emulation's interpolation cycle. The twin runs it on the loop.
+class RobotProcess {
+ public:
+  virtual ~RobotProcess() = default;
+  virtual std::string Name() const = 0;
+  // 0: every physics tick
+  virtual double PeriodS() const = 0;
+  virtual PortStatus Advance(double now_s) = 0;
+};
+
+// A controller emulation at the robot end (e.g. the UR's movel/servol): a port in front of the
+// twin's, advanced on the loop; what a controller emulator would expose on real sockets.
+class ControllerEmulation : public RobotPort, public RobotProcess {
+ public:
+  virtual void ReportMetrics(std::map<std::string, double>& metrics) const {}
 };
 
 }  // namespace teletwin

@@ -5,7 +5,8 @@
 #include "devices/operator_recording.h"
 #include "devices/scripted_operator.h"
 #include "plugins/joint_waypoints.h"
-#include "scenario/trial.h"
+#include "scenario/registry.h"
+#include "scenario/twin_driver.h"
 
 namespace teletwin {
 namespace {
@@ -27,7 +28,7 @@ std::unique_ptr<Plugin> MakeJointWaypoints(const PluginSpec& spec, TrialContext&
   p.Number("dwell_s", c.dwell_s, 0, 3600);
   c.tolerance_rad = DegToRad(tol_deg);
   c.settle_speed_rad_s = DegToRad(settle);
-  const RobotInfo& info = ctx.twin.Info();
+  const RobotInfo& info = ctx.robot;
   const YAML::Node wps = p.Raw("waypoints_deg");
   if (!wps.IsDefined() || !wps.IsSequence() || wps.size() == 0)
     p.Fail("waypoints_deg", "expected a non-empty list of joint vectors in degrees, got '" + NodeText(wps) + "'");
@@ -53,7 +54,8 @@ std::unique_ptr<Plugin> MakeJointWaypoints(const PluginSpec& spec, TrialContext&
 }
 
 // operator model `scripted`: keyframes of tracked points, gloves, triggers and buttons
-std::unique_ptr<OperatorDevice> MakeScriptedOperator(const ScenarioConfig& s, const mjModel*) {
+std::unique_ptr<OperatorDevice> MakeScriptedOperator(const OperatorContext& oc) {
+  const ScenarioConfig& s = oc.scenario;
   YamlMap op(s.operator_spec, &s.source, "operator");
   std::string model;
   op.String("model", model);
@@ -111,32 +113,40 @@ std::unique_ptr<OperatorDevice> MakeScriptedOperator(const ScenarioConfig& s, co
 }
 
 // operator model `replay`: an operator.csv recorded by an earlier trial (or a real session)
-std::unique_ptr<OperatorDevice> MakeReplayOperator(const ScenarioConfig& s, const mjModel*) {
+std::unique_ptr<OperatorDevice> MakeReplayOperator(const OperatorContext& oc) {
+  const ScenarioConfig& s = oc.scenario;
   YamlMap op(s.operator_spec, &s.source, "operator");
-  std::string model, file;
+  std::string model, file, feedback_file;
   op.String("model", model);
   op.String("file", file);
+  op.String("feedback_file", feedback_file);
   if (file.empty()) op.Fail("file", "the replay operator needs `file:` (an operator.csv)");
   op.Finish();
+  std::unique_ptr<ReplayOperator> replay;
   try {
-    return std::make_unique<ReplayOperator>(ReadOperatorCsv(UserPath(file)));
+    replay = std::make_unique<ReplayOperator>(ReadOperatorCsv(UserPath(file)));
   } catch (const std::runtime_error& e) {
     op.Fail("file", e.what());
   }
+  // the session's feedback.csv: every delivery of the replayed trial is compared with it
+  if (!feedback_file.empty()) {
+    try {
+      replay->ExpectFeedback(ReadFeedbackCsv(UserPath(feedback_file)));
+    } catch (const std::runtime_error& e) {
+      op.Fail("feedback_file", e.what());
+    }
+  }
+  return replay;
 }
 
 }  // namespace
 
-// each seed's registration function, defined in its own scenario/*.cpp
-void RegisterVrPickPlace(Registry& registry);
-void RegisterVms(Registry& registry);
-
-void RegisterBuiltins(Registry& registry) {
-  registry.AddPlugin("joint_waypoints", MakeJointWaypoints);
-  registry.AddOperator("scripted", MakeScriptedOperator);
-  registry.AddOperator("replay", MakeReplayOperator);
-  RegisterVrPickPlace(registry);  // seed 003 (scenario/vr_pick_place.cpp)
-  RegisterVms(registry);  // seed 000 (scenario/vms_factories.cpp)
+void RegisterFramework(Registry& registry) {
+  const std::string origin = "framework (scenario/builtin_plugins.cpp)";
+  registry.AddPlugin("joint_waypoints", MakeJointWaypoints, origin);
+  registry.AddOperator("scripted", MakeScriptedOperator, origin);
+  registry.AddOperator("replay", MakeReplayOperator, origin);
+  RegisterTwinDriver(registry);
 }
 
 }  // namespace teletwin

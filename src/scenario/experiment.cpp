@@ -14,16 +14,6 @@
 
 namespace teletwin {
 
-std::map<std::string, ExperimentInfo>& Experiments() {
-  static std::map<std::string, ExperimentInfo> experiments;
-  return experiments;
-}
-
-void RegisterExperiment(ExperimentInfo info) {
-  std::string name = info.name;
-  Experiments()[name] = std::move(info);
-}
-
 uint64_t TrialSeed(uint64_t seed, const std::string& case_id, int subject, int trial) {
   return Mix64(Mix64(Mix64(seed ^ HashName(case_id)) + static_cast<uint64_t>(subject)) + static_cast<uint64_t>(trial));
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Experiments: many trials of scenario cases across simulated subjects, aggregated into the
 // seeds' tables. `teletwin experiment NAME --subjects N --trials M [--seed S] [--out DIR]`.
-// Each experiment registers a function that runs its trials and returns TrialRecords; the
+// Each experiment (registered by its seed module in the Registry) is a function that runs its trials and returns TrialRecords; the
 // tables (trials.csv, summary.csv, summary.json) are written here, atomically, deterministic for
 // a seed (subject s, trial t of a case get seed Mix(seed, case, s, t)).
 
@@ -35,18 +35,16 @@ struct TrialRecord {
   std::map<std::string, double> metrics;
 };
 
-using ExperimentFn = std::function<std::vector<TrialRecord>(const ExperimentOptions&)>;
+class Registry;
+// runs the experiment's trials; trials are composed from `registry`
+using ExperimentFn = std::function<std::vector<TrialRecord>(const ExperimentOptions&, const Registry& registry)>;
 
 struct ExperimentInfo {
   std::string name, summary;
   ExperimentFn run;
 };
 
-// the experiments `teletwin experiment` knows
-std::map<std::string, ExperimentInfo>& Experiments();
-void RegisterExperiment(ExperimentInfo info);
-// registers teletwin's own experiments (called once by the command)
-void RegisterBuiltinExperiments();
+// experiments are registered in the Registry (scenario/registry.h) by their seed modules
 
 // the seed of one trial, from the experiment seed and its coordinates
 uint64_t TrialSeed(uint64_t seed, const std::string& case_id, int subject, int trial);

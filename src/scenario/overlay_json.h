@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "render/camera_spec.h"
+#include "core/camera_spec.h"
 #include "render/overlay.h"
 
 namespace teletwin {

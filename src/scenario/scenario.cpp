@@ -41,6 +41,13 @@ YamlMap PluginParams(const ScenarioConfig& scenario, const PluginSpec& spec) {
   return map;
 }
 
+YamlMap RobotParams(const ScenarioConfig& scenario) {
+  YamlMap map(scenario.robot_spec, &scenario.source, "robot");
+  map.Raw("id");
+  map.Raw("driver");
+  return map;
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -99,21 +106,36 @@ ScenarioConfig LoadScenario(const std::string& path, const std::vector<std::stri
   s.source.file = path;
   YAML::Node root = LoadYamlFile(path);
   if (!root.IsMap()) throw ConfigError(path + ": a scenario must be a map of keys, got '" + NodeText(root) + "'");
+  // `robot: ur5` is short for `robot: {id: ur5}`; the map form holds the robot end's driver and
+  // its settings (`robot.driver`, `robot.address`, ...), so --set robot.driver=... works on both
+  if (root["robot"].IsDefined() && root["robot"].IsScalar()) {
+    YAML::Node id = root["robot"];
+    YAML::Node robot_map(YAML::NodeType::Map);
+    robot_map["id"] = id;
+    root["robot"] = robot_map;
+  }
   for (const auto& o : overrides) ApplyOverride(root, o, &s.source);
 
   // the robot decides which per-robot defaults apply, so read it first
   {
     YamlMap peek(root, &s.source, "");
-    peek.String("robot", s.robot);
-    if (s.robot.empty()) throw ConfigError(path + ": key 'robot' is required (e.g. robot: rv2a)");
+    std::optional<YamlMap> robot = peek.Map("robot");
+    if (!robot) throw ConfigError(path + ": key 'robot' is required (e.g. robot: rv2a)");
+    robot->String("id", s.robot);
+    if (s.robot.empty()) robot->Fail("id", "the robot's id is required (e.g. robot: rv2a, or robot: {id: rv2a, driver: twin})");
     if (!fs::exists(DataPath("models/robots/" + s.robot + ".xml")))
-      peek.Fail("robot", "no model models/robots/" + s.robot + ".xml for robot '" + s.robot + "'");
+      robot->Fail("id", "no model models/robots/" + s.robot + ".xml for robot '" + s.robot + "'");
   }
   ReadDefaults(s, s.robot);
 
   YamlMap map(root, &s.source, "");
   s.name = fs::path(path).stem().string();
-  map.String("robot", s.robot);
+  s.robot_spec = map.Raw("robot");
+  {
+    YamlMap robot(s.robot_spec, &s.source, "robot");
+    robot.String("driver", s.robot_driver);
+    // the rest of the robot map is read by the driver's factory
+  }
   map.String("name", s.name);
   map.String("description", s.description);
   map.Bool("default", s.suite_default);

@@ -40,13 +40,21 @@ struct VideoSettings {
   bool in_suite = false;         // `teletwin suite` writes DIR/<scenario>/video.mp4
 };
 
+// a still frame to write (`teletwin run --frame T FILE.png`)
+struct StillRequest {
+  double time_s = 0;
+  std::string path;  // .png
+};
+
 struct ScenarioConfig {
   std::string file;          // the scenario file (for messages)
   std::string name;          // defaults to the file's stem
   std::string description;
   bool suite_default = false;  // `default: true`: part of `teletwin suite`
   uint64_t seed = 1;
-  std::string robot;           // robot id: models/robots/<robot>.xml
+  std::string robot;           // robot id (`robot` or `robot.id`): models/robots/<robot>.xml
+  std::string robot_driver = "twin";  // `robot.driver`: the robot end (a registered driver)
+  YAML::Node robot_spec;       // the `robot:` map (id, driver, the driver's settings), read by the driver factory
   std::string scene;           // scene file; default models/scenes/<robot>_scene.xml
   double timestep_s = 0.001;   // physics tick
   double duration_s = 10;      // simulated time limit (termination "duration")
@@ -67,6 +75,9 @@ struct ScenarioConfig {
 // a scenario's plugin factories read their own parameters with this (source and prefix set,
 // `type` and `name` already consumed)
 YamlMap PluginParams(const ScenarioConfig& scenario, const PluginSpec& spec);
+
+// a robot driver factory reads its own settings with this (`id` and `driver` already consumed)
+YamlMap RobotParams(const ScenarioConfig& scenario);
 
 // loads a scenario: defaults, then the file, then overrides ("key=value"); throws ConfigError
 ScenarioConfig LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});

@@ -4,42 +4,14 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "plugins/feedback_delivery.h"
 #include "scenario/atomic_file.h"
+#include "scenario/twin_driver.h"
+#include "scenario/video_capture.h"
 #include "teletwin_version.h"
 
 namespace teletwin {
 namespace fs = std::filesystem;
-
-Registry& Registry::Instance() {
-  static Registry* registry = [] {
-    auto* r = new Registry;
-    RegisterBuiltins(*r);
-    return r;
-  }();
-  return *registry;
-}
-
-const PluginFactory* Registry::Plugin(const std::string& type) const {
-  auto it = plugins_.find(type);
-  return it == plugins_.end() ? nullptr : &it->second;
-}
-
-const OperatorFactory* Registry::Operator(const std::string& model) const {
-  auto it = operators_.find(model);
-  return it == operators_.end() ? nullptr : &it->second;
-}
-
-std::vector<std::string> Registry::PluginTypes() const {
-  std::vector<std::string> out;
-  for (const auto& [k, v] : plugins_) out.push_back(k);
-  return out;
-}
-
-std::vector<std::string> Registry::OperatorModels() const {
-  std::vector<std::string> out{"none"};
-  for (const auto& [k, v] : operators_) out.push_back(k);
-  return out;
-}
 
 namespace {
 
@@ -51,7 +23,7 @@ std::string Join(const std::vector<std::string>& v) {
 
 }  // namespace
 
-Trial::Trial(ScenarioConfig config) : config_(std::move(config)) {
+Trial::Trial(ScenarioConfig config, const Registry& reg) : config_(std::move(config)) {
   const ScenarioConfig& c = config_;
   model_file_ = DataPath(c.scene);
   model_ = LoadModel(model_file_);
@@ -80,25 +52,27 @@ Trial::Trial(ScenarioConfig config) : config_(std::move(config)) {
   }
   mj_forward(m, d);
 
-  TwinRobotConfig tc;
-  tc.command_timeout_s = c.link.timeout_s;
-  tc.streaming = c.controller_mode == "stream";
-  tc.stream_period_s = c.robot_cycle_s;
-  twin_ = std::make_unique<TwinRobot>(m, d, &events_, tc);
-  link_ = std::make_unique<LinkedRobotPort>(twin_.get(), c.link, c.seed, c.robot_cycle_s, &events_);
+  // the robot end: a registered driver, configured and activated before anything reads it
+  const RobotDriverFactory* driver = reg.RobotDriver(c.robot_driver);
+  if (!driver)
+    throw ConfigError(NodeWhere(c.robot_spec["driver"], &c.source, "robot.driver") + ": key 'robot.driver': '" +
+                      c.robot_driver + "' is not one of: " + Join(reg.RobotDrivers()));
+  robot_end_ = (*driver)(RobotDriverContext{c, m, d, events_});
+  RobotPort& port = robot_end_->Port();
+  for (const auto& [what, status] : {std::pair{"configure", port.Configure()}, std::pair{"activate", port.Activate(d->time)}})
+    if (status != PortStatus::kOk)
+      throw ConfigError(c.file + ": robot driver '" + c.robot_driver + "' (port " + port.Name() + "): " + what + " returned " +
+                        ToString(status));
 
-  Registry& reg = Registry::Instance();
   if (c.operator_model != "none") {
     const OperatorFactory* f = reg.Operator(c.operator_model);
     if (!f)
       throw ConfigError(NodeWhere(c.operator_spec["model"], &c.source, "operator.model") + ": key 'operator.model': '" +
                         c.operator_model + "' is not one of: " + Join(reg.OperatorModels()));
-    operator_ = std::make_unique<RecordingOperator>((*f)(c, m));
-    // one frame per robot cycle is what the commanders read; a faster reader grows the buffer
-    operator_->Reserve(static_cast<size_t>(c.duration_s / c.robot_cycle_s) + 16);
+    operator_ = std::make_unique<RecordingOperator>((*f)(OperatorContext{c, m}));
   }
 
-  TrialContext ctx{c, m, d, events_, *twin_, *link_, operator_.get(), operator_ ? operator_->Inner() : nullptr};
+  TrialContext ctx{c, m, d, events_, port, port.Info(), operator_.get(), feedback_};
   for (const PluginSpec& spec : c.plugins) {
     const PluginFactory* f = reg.Plugin(spec.type);
     if (!f)
@@ -106,20 +80,44 @@ Trial::Trial(ScenarioConfig config) : config_(std::move(config)) {
                         ".type': '" + spec.type + "' is not one of: " + Join(reg.PluginTypes()));
     plugins_.push_back((*f)(spec, ctx));
   }
+  // the feedback channel: every plugin that shows something to the operator declares its channels
+  std::vector<FeedbackSource*> sources;
+  for (const auto& p : plugins_)
+    if (auto* s = dynamic_cast<FeedbackSource*>(p.get())) {
+      s->DeclareFeedback(feedback_);
+      sources.push_back(s);
+    }
+  if (operator_) {
+    // one frame and one feedback row per robot cycle; a faster reader grows the buffer
+    operator_->Reserve(static_cast<size_t>(c.duration_s / c.robot_cycle_s) + 16, feedback_.Size());
+    if (!sources.empty())
+      feedback_delivery_ = std::make_unique<FeedbackDelivery>(std::move(sources), &feedback_, operator_.get(), c.robot_cycle_s);
+  }
   recorder_ = std::make_unique<TrajectoryRecorder>(m, c.trajectory_rate_hz, c.duration_s);
 
   loop_ = std::make_unique<MultiRateLoop>(m, d, &events_);
-  // order within a tick: commanders, then the link delivers, then the controller interpolates
-  for (size_t i = 0; i < plugins_.size(); ++i) {
-    try {
-      loop_->Add(plugins_[i].get());
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(c.file + ": " + c.plugins[i].key + ": " + e.what());
+  // order within a tick: feedback to the operator, port Read, commanders, port Write, the robot
+  // end's processes (link, controller emulation, twin), observers
+  try {
+    if (feedback_delivery_) loop_->Add(feedback_delivery_.get(), Stage::kOperator);
+    for (size_t i = 0; i < plugins_.size(); ++i) {
+      try {
+        loop_->Add(plugins_[i].get(), Stage::kCommanders);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(c.file + ": " + c.plugins[i].key + ": " + e.what());
+      }
     }
+    loop_->SetRobotPort(&port, c.robot_cycle_s);
+    for (teletwin::Plugin* p : robot_end_->Processes()) loop_->Add(p, Stage::kRobotEnd);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(c.file + ": " + e.what());
   }
-  loop_->Add(link_.get());
-  loop_->Add(twin_.get());
-  loop_->Add(recorder_.get());
+  loop_->Add(recorder_.get(), Stage::kObservers);
+}
+
+TwinRobot& Trial::Twin() {
+  if (auto* t = dynamic_cast<TwinRobotEnd*>(robot_end_.get())) return t->Twin();
+  throw std::logic_error("trial '" + config_.name + "' runs robot driver '" + config_.robot_driver + "', not the twin");
 }
 
 Trial::~Trial() = default;
@@ -128,7 +126,7 @@ void Trial::EnableVideo(const std::string& video_path, std::vector<StillRequest>
   const std::vector<Plugin*> plugins = Plugins();
   video_ = std::make_unique<VideoCapture>(model_.get(), config_.video, video_path, std::move(stills), OverlaySources(plugins),
                                           FirstViewpointSource(plugins), recorder_.get(), config_.name, &events_);
-  loop_->Add(video_.get());
+  loop_->Add(video_.get(), Stage::kObservers);
 }
 
 TrialResult Trial::Run() {
@@ -141,17 +139,15 @@ TrialResult Trial::Run() {
 
   for (const auto& p : plugins_) p->ReportMetrics(r.metrics);
   recorder_->ReportMetrics(r.metrics);
-  r.metrics["robot.max_speed_ratio"] = twin_->MaxSpeedRatio();
-  r.metrics["robot.commands_refused"] = static_cast<double>(events_.Count("command_refused"));
-  r.metrics["robot.safety_stops"] = static_cast<double>(events_.Count("safety_stop"));
-  r.metrics["link.commands_sent"] = static_cast<double>(link_->CommandsSent());
-  r.metrics["link.commands_lost"] = static_cast<double>(link_->CommandsLost());
+  robot_end_->ReportMetrics(r.metrics);
+  if (operator_) operator_->ReportMetrics(r.metrics);
   r.metrics["sim.time_s"] = r.outcome.time_s;
   r.metrics["sim.ticks"] = static_cast<double>(r.outcome.ticks);
 
   // success: the expected termination, then every check
   const std::string& reason = r.outcome.reason;
-  const bool bad_end = reason.rfind("failed:", 0) == 0 || reason.rfind("safety_stop:", 0) == 0 || reason == "unstable";
+  const bool bad_end = reason.rfind("failed:", 0) == 0 || reason.rfind("safety_stop:", 0) == 0 ||
+                       reason.rfind("fault:", 0) == 0 || reason == "unstable";
   if (c.expect_termination == "done") r.success = reason.rfind("done:", 0) == 0;
   else if (c.expect_termination == "duration") r.success = reason == "duration";
   else r.success = !bad_end;
@@ -217,6 +213,8 @@ std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::st
     WriteFileAtomically((fs::path(dir) / "overlays.jsonl").string(), trial.Video()->OverlayLog());
   if (trial.Operator() && !trial.Operator()->Frames().empty())
     WriteFileAtomically((fs::path(dir) / "operator.csv").string(), OperatorFramesToCsv(trial.Operator()->Frames()));
+  if (trial.Operator() && trial.Operator()->FeedbackRecorded().Rows() > 0)
+    WriteFileAtomically((fs::path(dir) / "feedback.csv").string(), FeedbackToCsv(trial.Operator()->FeedbackRecorded()));
   const std::string path = (fs::path(dir) / "result.json").string();
   WriteFileAtomically(path, ResultJson(r));
   return path;

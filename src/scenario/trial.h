@@ -1,61 +1,28 @@
 #pragma once
-// A trial composed from a ScenarioConfig: the model and its data, the twin robot, the link in
-// front of it, the operator device, the plugins, the trajectory log, all on one MultiRateLoop.
+// A trial composed from a ScenarioConfig: the model and its data, the robot end (`robot.driver`:
+// its port and its processes), the operator device and its feedback channel, the plugins, the
+// trajectory log, all on one MultiRateLoop.
 // Run() gives a TrialResult; WriteOutputs() writes result.json and trajectory.csv atomically.
 
-#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "devices/operator_device.h"
+#include <nlohmann/json.hpp>
+
+#include "devices/operator_feedback.h"
 #include "devices/operator_recording.h"
-#include "robots/linked_robot_port.h"
-#include "robots/twin_robot.h"
+#include "scenario/registry.h"
 #include "scenario/scenario.h"
 #include "scenario/trajectory_log.h"
-#include "scenario/video_capture.h"
 #include "twin/mujoco_model.h"
 #include "twin/multi_rate_loop.h"
+#include "twin/twin_robot.h"
 
 namespace teletwin {
 
-class Trial;
-
-// what a plugin or operator factory gets to build from
-struct TrialContext {
-  const ScenarioConfig& scenario;
-  const mjModel* m;
-  mjData* d;
-  EventLog& events;
-  TwinRobot& twin;          // the robot end itself
-  RobotPort& port;          // the robot as the operator side sees it (through the link)
-  OperatorDevice* operator_device;  // what plugins read (records every frame); nullptr for "none"
-  OperatorDevice* operator_model;   // the operator model itself, for factories that configure it
-};
-
-using PluginFactory = std::function<std::unique_ptr<Plugin>(const PluginSpec&, TrialContext&)>;
-using OperatorFactory = std::function<std::unique_ptr<OperatorDevice>(const ScenarioConfig&, const mjModel*)>;
-
-// the plugin types and operator models scenarios can name
-class Registry {
- public:
-  static Registry& Instance();  // with the built-in types registered
-  void AddPlugin(const std::string& type, PluginFactory f) { plugins_[type] = std::move(f); }
-  void AddOperator(const std::string& model, OperatorFactory f) { operators_[model] = std::move(f); }
-  const PluginFactory* Plugin(const std::string& type) const;
-  const OperatorFactory* Operator(const std::string& model) const;
-  std::vector<std::string> PluginTypes() const;
-  std::vector<std::string> OperatorModels() const;
-
- private:
-  std::map<std::string, PluginFactory> plugins_;
-  std::map<std::string, OperatorFactory> operators_;
-};
-
-// registers teletwin's own plugin types and operator models (scenario/builtin_plugins.cpp)
-void RegisterBuiltins(Registry& registry);
+class VideoCapture;
 
 struct CheckResult {
   std::string metric;
@@ -81,13 +48,18 @@ struct TrialResult {
 class Trial {
  public:
   // builds everything; throws ConfigError / MujocoError with an actionable message
-  explicit Trial(ScenarioConfig config);
+  explicit Trial(ScenarioConfig config, const Registry& registry = Registry::Instance());
   ~Trial();
   TrialResult Run();
   const mjModel* Model() const { return model_.get(); }
   mjData* Data() { return data_.get(); }
   MultiRateLoop& Loop() { return *loop_; }
-  TwinRobot& Twin() { return *twin_; }
+  RobotEnd& Robot() { return *robot_end_; }
+  RobotPort& Port() { return robot_end_->Port(); }
+  // the twin of driver `twin` (throws std::logic_error for another driver)
+  TwinRobot& Twin();
+  // what flows back to the operator end (channels declared by the plugins)
+  const OperatorFeedback& Feedback() const { return feedback_; }
   const ScenarioConfig& Config() const { return config_; }
   const TrajectoryRecorder& Recorder() const { return *recorder_; }
   EventLog& Events() { return events_; }
@@ -112,9 +84,10 @@ class Trial {
   ModelPtr model_;
   DataPtr data_;
   EventLog events_;
-  std::unique_ptr<TwinRobot> twin_;
-  std::unique_ptr<LinkedRobotPort> link_;
+  std::unique_ptr<RobotEnd> robot_end_;
+  OperatorFeedback feedback_;
   std::unique_ptr<RecordingOperator> operator_;
+  std::unique_ptr<teletwin::Plugin> feedback_delivery_;
   std::vector<std::unique_ptr<teletwin::Plugin>> plugins_;
   std::unique_ptr<TrajectoryRecorder> recorder_;
   std::unique_ptr<MultiRateLoop> loop_;
@@ -123,8 +96,8 @@ class Trial {
 
 // result.json text (keys sorted, numbers round-trip exact, no wall-clock time)
 std::string ResultJson(const TrialResult& r);
-// writes DIR/result.json, DIR/trajectory.csv, (with an operator) DIR/operator.csv and (with a
-// video) DIR/overlays.jsonl atomically; returns the result path
+// writes DIR/result.json, DIR/trajectory.csv, (with an operator) DIR/operator.csv and
+// DIR/feedback.csv and (with a video) DIR/overlays.jsonl atomically; returns the result path
 std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::string& dir);
 
 }  // namespace teletwin

@@ -23,10 +23,6 @@
 namespace teletwin {
 
 // a still image at a simulation time
-struct StillRequest {
-  double time_s = 0;
-  std::string path;  // .png
-};
 
 // the file a camera's video or still goes to: `path` for the first camera, path's stem + _camera
 // for the others (e.g. trial.mp4, trial_top.mp4)

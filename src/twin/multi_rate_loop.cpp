@@ -1,5 +1,6 @@
 #include "twin/multi_rate_loop.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -49,15 +50,33 @@ int64_t MultiRateLoop::TicksPerPeriod(double period_s, double timestep_s, const 
   return static_cast<int64_t>(whole);
 }
 
-void MultiRateLoop::Add(Plugin* plugin) {
+void MultiRateLoop::Add(Plugin* plugin, Stage stage) {
   if (started_) throw std::logic_error("MultiRateLoop::Add after the loop started");
   for (const auto& e : entries_)
     if (e.plugin->Name() == plugin->Name())
       throw std::invalid_argument("two plugins named '" + plugin->Name() + "'");
-  entries_.push_back({plugin, TicksPerPeriod(plugin->PeriodS(), m_->opt.timestep, "plugin '" + plugin->Name() + "'")});
+  const Entry entry{plugin, TicksPerPeriod(plugin->PeriodS(), m_->opt.timestep, "plugin '" + plugin->Name() + "'"), stage};
+  auto after = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.stage > stage; });
+  entries_.insert(after, entry);
+}
+
+void MultiRateLoop::SetRobotPort(RobotPort* port, double cycle_s) {
+  if (started_) throw std::logic_error("MultiRateLoop::SetRobotPort after the loop started");
+  port_every_ = TicksPerPeriod(cycle_s, m_->opt.timestep, "robot port '" + port->Name() + "' cycle");
+  port_ = port;
+}
+
+bool MultiRateLoop::PortFault(PortStatus status, const char* what) {
+  if (status != PortStatus::kFault) return false;
+  ended_ = true;
+  outcome_ = {"fault:" + port_->Name(), std::string(what) + " returned fault", d_->time, tick_};
+  if (events_) events_->Add(d_->time, "robot_fault", port_->Name(), outcome_.detail);
+  EndAll();
+  return true;
 }
 
 void MultiRateLoop::EndAll() {
+  if (port_) port_->Deactivate(d_->time);
   for (auto& e : entries_) {
     TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
     e.plugin->End(ctx);
@@ -102,11 +121,23 @@ bool MultiRateLoop::Step() {
     }
   }
   mj_step1(m_, d_);
+  const bool port_due = port_ && tick_ % port_every_ == 0;
+  bool read_done = !port_due, write_done = !port_due;
   for (auto& e : entries_) {
+    if (!read_done && e.stage >= Stage::kCommanders) {
+      read_done = true;
+      if (PortFault(last_read_ = port_->Read(d_->time), "Read")) return false;
+    }
+    if (!write_done && e.stage > Stage::kCommanders) {
+      write_done = true;
+      if (PortFault(last_write_ = port_->Write(d_->time), "Write")) return false;
+    }
     if (tick_ % e.every != 0) continue;
     TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
     if (Finish(e.plugin->Update(ctx), e.plugin)) return false;
   }
+  if (!read_done && PortFault(last_read_ = port_->Read(d_->time), "Read")) return false;
+  if (!write_done && PortFault(last_write_ = port_->Write(d_->time), "Write")) return false;
   mj_step2(m_, d_);
   ++tick_;
   if (CheckWarnings()) return false;

@@ -1,7 +1,11 @@
 #pragma once
 // The one simulation loop: the physics step is the base tick; each plugin runs on its own period,
 // a whole number of ticks (checked when the plugin is added). Per tick:
-//   mj_step1 -> due plugins' Update (write ctrl / applied forces) -> mj_step2 -> due AfterStep.
+//   mj_step1 -> due Update of the operator stage (feedback to the operator end)
+//            -> robot port Read (every robot cycle) -> due Update of the commanders
+//            -> robot port Write (every robot cycle) -> due Update of the robot end (link,
+//               controller emulation, twin servos) and of the observers
+//            -> mj_step2 -> due AfterStep (every stage, same order).
 // MuJoCo 2.2 resets itself on numerical trouble instead of failing; the loop watches the warning
 // counters and ends the trial with reason "unstable" when one rises.
 
@@ -10,17 +14,22 @@
 #include <string>
 #include <vector>
 
+#include "robots/robot_port.h"
 #include "twin/plugin.h"
 
 namespace teletwin {
 
 // how a loop run ended
 struct LoopOutcome {
-  std::string reason;  // "duration", "done:<plugin>", "failed:<plugin>", "safety_stop:<plugin>", "unstable"
+  // "duration", "done:<plugin>", "failed:<plugin>", "safety_stop:<plugin>", "fault:<port>", "unstable"
+  std::string reason;
   std::string detail;  // the plugin's StatusReason or MuJoCo's warning
   double time_s = 0;
   int64_t ticks = 0;
 };
+
+// where a plugin runs within a tick (see the top of this file)
+enum class Stage : int { kOperator = 0, kCommanders = 1, kRobotEnd = 2, kObservers = 3 };
 
 class MultiRateLoop {
  public:
@@ -29,7 +38,15 @@ class MultiRateLoop {
 
   // adds a plugin (borrowed); throws std::invalid_argument if its period is not a whole number of
   // ticks, naming the plugin, the period, the tick and the ratio
-  void Add(Plugin* plugin);
+  // plugins of one stage run in the order they were added
+  void Add(Plugin* plugin, Stage stage = Stage::kCommanders);
+  // the robot end's port (borrowed): Read before the commanders and Write after them, every
+  // cycle_s (whole ticks); a kFault from either ends the trial with reason "fault:<port>";
+  // Deactivate is called when the trial ends
+  void SetRobotPort(RobotPort* port, double cycle_s);
+  // what the port's last Read and Write returned
+  PortStatus LastReadStatus() const { return last_read_; }
+  PortStatus LastWriteStatus() const { return last_write_; }
   // ticks per period of a plugin
   static int64_t TicksPerPeriod(double period_s, double timestep_s, const std::string& who);
 
@@ -44,15 +61,20 @@ class MultiRateLoop {
   struct Entry {
     Plugin* plugin;
     int64_t every;  // ticks per period
+    Stage stage;
   };
   bool Finish(PluginStatus status, Plugin* p);
+  bool PortFault(PortStatus status, const char* what);
   bool CheckWarnings();
   void EndAll();
 
   const mjModel* m_;
   mjData* d_;
   EventLog* events_;
-  std::vector<Entry> entries_;
+  std::vector<Entry> entries_;  // sorted by stage, in order of addition within a stage
+  RobotPort* port_ = nullptr;
+  int64_t port_every_ = 1;
+  PortStatus last_read_ = PortStatus::kNoData, last_write_ = PortStatus::kOk;
   int64_t tick_ = 0;
   bool started_ = false;
   bool ended_ = false;

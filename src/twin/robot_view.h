@@ -10,18 +10,10 @@
 #include <mujoco/mujoco.h>
 
 #include "core/joint_motion_limiter.h"
+#include "robots/robot_info.h"
 #include "core/types.h"
 
 namespace teletwin {
-
-// what the model says about the arm, in SI units
-struct RobotInfo {
-  std::string id;                        // e.g. "rv2a"
-  std::string maker;                     // e.g. "Mitsubishi RV-2A"
-  std::vector<std::string> joint_names;  // arm joints in order (n)
-  JointLimits limits;                    // ranges, speed and acceleration limits (n)
-  double gripper_open_m = 0;             // finger travel, 0 if the arm has no gripper
-};
 
 class RobotView {
  public:

@@ -67,7 +67,7 @@ TEST(OperatorSeam, RecordedSessionReplaysToTheSameTrajectory) {
   setenv("TELETWIN_DATA_DIR", (std::string(TELETWIN_TEST_DATA_DIR) + "/root").c_str(), 1);
   Registry::Instance().AddPlugin("test_follow_hand", [](const PluginSpec&, TrialContext& ctx) {
     return std::make_unique<FollowHand>(ctx.operator_device, &ctx.port);
-  });
+  }, "tests/scenario/operator_test.cpp");
   const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "operator_seam";
   fs::remove_all(dir);
   fs::create_directories(dir);

@@ -1,4 +1,4 @@
-#include "robots/twin_robot.h"
+#include "twin/twin_robot.h"
 
 #include <gtest/gtest.h>
 
@@ -6,6 +6,7 @@
 #include "robots/linked_robot_port.h"
 #include "test_util.h"
 #include "twin/multi_rate_loop.h"
+#include "twin/robot_end.h"
 
 namespace teletwin {
 namespace {
@@ -102,17 +103,18 @@ TEST_F(TwinRobotTest, CartesianCommandSolvedByIk) {
   EXPECT_LT((*q - q_goal).norm(), 1e-3);
   Pose far = X;
   far.translation() = Vec3(2, 0, 0.1);
-  EXPECT_EQ(robot.SendCartesian(0, far), PortStatus::kRefusedInvalid);
+  EXPECT_EQ(robot.Send(0, LinearMove{far}), PortStatus::kRefusedInvalid);
 }
 
 TEST_F(TwinRobotTest, LinkDelaysCommandsAndState) {
   TwinRobot robot(m_.get(), d_.get(), &events_);
   LinkedRobotPort link(&robot, {0.1, 0, 0, 0}, 1, 0.004, &events_);
+  ProcessPlugin link_process(&link);
   MultiRateLoop loop(m_.get(), d_.get(), &events_);
-  loop.Add(&link);
-  loop.Add(&robot);
+  loop.Add(&link_process, Stage::kRobotEnd);
+  loop.Add(&robot, Stage::kRobotEnd);
   JointState s;
-  EXPECT_EQ(link.Read(0, s), PortStatus::kNoData);
+  EXPECT_EQ(link.Read(0, s), PortStatus::kNoData);  // nothing has come back over the link yet
   link.SendJoint(0, Eigen::Vector2d(DegToRad(20), DegToRad(30)));
   while (d_->time < 0.099) loop.Step();
   EXPECT_NEAR(RadToDeg(robot.Interpolator().Target()[0]), 0, 1e-9);  // not arrived yet
@@ -120,6 +122,20 @@ TEST_F(TwinRobotTest, LinkDelaysCommandsAndState) {
   EXPECT_NEAR(RadToDeg(robot.Interpolator().Target()[0]), 20, 1e-9);
   ASSERT_EQ(link.Read(d_->time, s), PortStatus::kOk);
   EXPECT_LE(s.stamp_s, d_->time - 0.1 + 1e-9);  // the state seen is 100 ms old
+}
+
+TEST_F(TwinRobotTest, ActivationGivesTheStateAtTheStartAcrossTheLink) {
+  // a connection's handshake: the robot end's state at activation is known before the first
+  // cycle, however long the link
+  TwinRobot robot(m_.get(), d_.get(), &events_);
+  LinkedRobotPort link(&robot, {0.1, 0, 0, 0}, 1, 0.004, &events_);
+  ASSERT_EQ(link.Activate(0), PortStatus::kOk);
+  JointState s;
+  ASSERT_EQ(link.Read(0, s), PortStatus::kOk);
+  JointState direct;
+  ASSERT_EQ(robot.Read(0, direct), PortStatus::kOk);
+  EXPECT_EQ(s.q_rad, direct.q_rad);
+  EXPECT_EQ(s.stamp_s, d_->time);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "plugins/vms/vms_plugin.h"
+#include "seeds/seed000/vms_plugin.h"
 #include "scenario/trial.h"
 
 namespace teletwin {

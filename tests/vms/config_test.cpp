@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/vms/gesture_recognizer.h"
-#include "core/vms/vms_config.h"
+#include "seeds/seed000/pure/gesture_recognizer.h"
+#include "seeds/seed000/pure/vms_config.h"
 
 namespace teletwin::vms {
 namespace {

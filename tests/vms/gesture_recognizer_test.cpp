@@ -1,7 +1,7 @@
 // gestures from glove flexion with hysteresis and dwell: classification, latency, no flicker on
 // seeded noisy sequences at a stated noise level, and a baseline without hysteresis that flickers
 
-#include "core/vms/gesture_recognizer.h"
+#include "seeds/seed000/pure/gesture_recognizer.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/random.h"
-#include "core/vms/joint_dynamics.h"
+#include "seeds/seed000/pure/joint_dynamics.h"
 #include "serial_chain.h"
 
 namespace teletwin::vms {

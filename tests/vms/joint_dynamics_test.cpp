@@ -1,14 +1,14 @@
 // seed 000 eqs. 2.2, 2.4, 2.5 against hand-computed values, the exact discrete solution, and
 // speed / acceleration / range limits over seeded random torques
 
-#include "core/vms/joint_dynamics.h"
+#include "seeds/seed000/pure/joint_dynamics.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/random.h"
-#include "core/vms/vms_config.h"
+#include "seeds/seed000/pure/vms_config.h"
 
 namespace teletwin::vms {
 namespace {

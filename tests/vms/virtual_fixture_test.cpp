@@ -1,14 +1,14 @@
 // seed 000 eq. 2.7 (continuous form) and eqs. 2.8, 2.9: hand-computed values, continuity at rho,
 // limits, seeded random properties, and the fixture modes on a link
 
-#include "core/vms/virtual_fixture.h"
+#include "seeds/seed000/pure/virtual_fixture.h"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "core/random.h"
-#include "core/vms/virtual_hand.h"
+#include "seeds/seed000/pure/virtual_hand.h"
 
 namespace teletwin::vms {
 namespace {

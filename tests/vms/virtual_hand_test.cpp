@@ -1,12 +1,12 @@
 // seed 000 eq. 3.1 (tracker to virtual world), the selection region, and eq. 3.2 (head-driven
 // viewpoint) against hand-computed values and finite differences
 
-#include "core/vms/virtual_hand.h"
+#include "seeds/seed000/pure/virtual_hand.h"
 
 #include <gtest/gtest.h>
 
 #include "core/random.h"
-#include "core/vms/head_viewpoint.h"
+#include "seeds/seed000/pure/head_viewpoint.h"
 
 namespace teletwin::vms {
 namespace {

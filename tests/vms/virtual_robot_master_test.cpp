@@ -2,7 +2,7 @@
 // two hands (Fig. 4.4), the hold rule (Fig. 4.5), the link rod (Figs. 2.3, 4.6), selection,
 // tracking loss, the fixture's force restriction, and limits with events
 
-#include "core/vms/virtual_robot_master.h"
+#include "seeds/seed000/pure/virtual_robot_master.h"
 
 #include <gtest/gtest.h>
 

@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include "core/vms/gesture_recognizer.h"
-#include "devices/vms/jog_operator.h"
-#include "devices/vms/reach_model.h"
-#include "devices/vms/vms_human_operator.h"
-#include "scenario/vms_factories.h"
+#include "seeds/seed000/pure/gesture_recognizer.h"
+#include "seeds/seed000/jog_operator.h"
+#include "seeds/seed000/reach_model.h"
+#include "seeds/seed000/vms_human_operator.h"
+#include "seeds/seed000/vms_factories.h"
 
 namespace teletwin::test {
 namespace {
@@ -124,7 +124,13 @@ TEST(VmsHuman, GloveClosesIntoGesture0WithinTheGestureTimeAndTheDwell) {
   task.targets_m = {Vec3(0.4, 0.2, 0.3)};
   HumanParams p;
   VmsHumanOperator human(task, p, 3);
-  human.Observe(&scene);
+  // shown on the display: the scene through the feedback channel
+  OperatorFeedback feedback;
+  VmsSceneChannels channels;
+  channels.Declare(feedback);
+  channels.Write(scene, feedback);
+  feedback.stamp_s = 0;
+  ASSERT_EQ(human.Feedback(0, feedback), DeviceStatus::kOk);
   GestureRecognizer rec;
   OperatorFrame f;
   double t_close = -1, t_gesture = -1;

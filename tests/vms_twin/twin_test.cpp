@@ -7,15 +7,17 @@
 #include <fstream>
 #include <sstream>
 
-#include "devices/vms/vms_human_operator.h"
-#include "plugins/vms/task_monitor.h"
-#include "plugins/vms/vms_plugin.h"
+#include "seeds/seed000/vms_human_operator.h"
+#include "seeds/seed000/task_monitor.h"
+#include "seeds/seed000/vms_plugin.h"
 #include "robots/linked_robot_port.h"
-#include "robots/twin_robot.h"
+#include "twin/twin_robot.h"
 #include "scenario/experiment.h"
 #include "scenario/trial.h"
-#include "scenario/vms_factories.h"
+#include "seeds/seed000/vms_factories.h"
+#include "plugins/feedback_delivery.h"
 #include "twin/multi_rate_loop.h"
+#include "twin/robot_end.h"
 #include "vms_twin_util.h"
 
 namespace teletwin::test {
@@ -81,16 +83,23 @@ FollowResult RunFollow(double delay_s, double jitter_s, bool streaming = false) 
   RobotView view(m);
   VecX q0, qd0;
   view.ReadJoints(d, q0, qd0);
+  link.Activate(0);
   vms::VmsPlugin vms_plugin("vms", c, m, &link, &human, q0);
-  human.Observe(&vms_plugin.Scene());
+  // the human sees the virtual scene through the feedback channel
+  OperatorFeedback feedback;
+  vms_plugin.DeclareFeedback(feedback);
+  FeedbackDelivery delivery({&vms_plugin}, &feedback, &human, kCycleS);
   vms::TaskMonitor monitor("task", {}, m);
   FollowRecorder rec(&vms_plugin, &twin);
+  ProcessPlugin link_process(&link);
   MultiRateLoop loop(m, d, &events);
+  loop.Add(&delivery, Stage::kOperator);
   loop.Add(&vms_plugin);
   loop.Add(&monitor);
-  loop.Add(&link);
-  loop.Add(&twin);
-  loop.Add(&rec);
+  loop.SetRobotPort(&link, kCycleS);
+  loop.Add(&link_process, Stage::kRobotEnd);
+  loop.Add(&twin, Stage::kRobotEnd);
+  loop.Add(&rec, Stage::kObservers);
   const LoopOutcome out = loop.Run(40.0);
   FollowResult r;
   r.done = out.reason == "done:task";
@@ -226,9 +235,9 @@ std::string ReadAll(const fs::path& p) {
 }
 
 TEST(Experiment, VmsPositioningIsDeterministicForASeed) {
-  RegisterBuiltinExperiments();
-  const auto it = Experiments().find("vms-positioning");
-  ASSERT_NE(it, Experiments().end());
+  const Registry& registry = Registry::Instance();
+  const ExperimentInfo* experiment = registry.Experiment("vms-positioning");
+  ASSERT_NE(experiment, nullptr);
   ExperimentOptions o;
   o.subjects = 1;
   o.trials = 1;
@@ -238,7 +247,7 @@ TEST(Experiment, VmsPositioningIsDeterministicForASeed) {
   std::vector<TrialRecord> recs[2];
   for (int run = 0; run < 2; ++run) {
     o.out_dir = (fs::path(TELETWIN_TEST_BINARY_DIR) / "vms_twin" / ("experiment_" + std::to_string(run))).string();
-    recs[run] = it->second.run(o);
+    recs[run] = experiment->run(o, registry);
     WriteExperimentTables(o.out_dir, "vms-positioning", o, recs[run]);
     tables[run] = ReadAll(fs::path(o.out_dir) / "summary.csv") + ReadAll(fs::path(o.out_dir) / "summary.json") +
                   ReadAll(fs::path(o.out_dir) / "trials.csv");
@@ -290,16 +299,15 @@ class StuckRobot : public RobotPort {
   }
   std::string Name() const override { return "stuck"; }
   const RobotInfo& Info() const override { return view_.Info(); }
-  PortStatus SendJoint(double, const VecX&) override { return PortStatus::kOk; }
-  PortStatus SendCartesian(double, const Pose&) override { return PortStatus::kUnsupported; }
-  PortStatus SendGripper(double, double) override { return PortStatus::kOk; }
-  PortStatus Read(double t, JointState& out) override {
-    out = state_;
-    out.stamp_s = t;
+  PortStatus Send(double, const RobotCommand&) override { return PortStatus::kOk; }
+  using RobotPort::Read;
+  PortStatus Read(double t) override {
+    state_.stamp_s = t;
     return PortStatus::kOk;
   }
+  const JointState& State() const override { return state_; }
 
- private:
+ protected:
   RobotView view_;
   JointState state_;
 };
@@ -342,13 +350,14 @@ TEST(VmsPlugin, TheMasterIsReseededOnTheFedBackThetaWhenTheRobotDoesNotFollow) {
     class Follower : public StuckRobot {
      public:
       using StuckRobot::StuckRobot;
-      PortStatus SendJoint(double, const VecX& q) override {
-        last_ = q;
+      PortStatus Send(double, const RobotCommand& c) override {
+        if (const auto* j = std::get_if<JointServo>(&c)) last_ = j->q_rad;
         return PortStatus::kOk;
       }
-      PortStatus Read(double t, JointState& out) override {
-        StuckRobot::Read(t, out);
-        if (last_.size()) out.q_rad = last_;
+      using RobotPort::Read;
+      PortStatus Read(double t) override {
+        StuckRobot::Read(t);
+        if (last_.size()) state_.q_rad = last_;
         return PortStatus::kOk;
       }
       VecX last_;
@@ -360,6 +369,7 @@ TEST(VmsPlugin, TheMasterIsReseededOnTheFedBackThetaWhenTheRobotDoesNotFollow) {
     for (int i = 0; i < Cycles(2.0); ++i) {
       ctx.time_s = i * c.period_s;
       const int64_t before = plugin.State().resyncs;
+      port->Read(ctx.time_s);  // the loop's per-cycle read
       plugin.Update(ctx);
       const double gap = (plugin.State().theta_d_rad - q0).cwiseAbs().maxCoeff();
       worst_gap = std::max(worst_gap, gap);

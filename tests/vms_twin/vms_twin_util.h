@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "core/vms/virtual_robot_master.h"
+#include "seeds/seed000/pure/virtual_robot_master.h"
 #include "twin/mujoco_model.h"
-#include "twin/vms/virtual_robot_kinematics.h"
+#include "seeds/seed000/virtual_robot_kinematics.h"
 
 namespace teletwin::test {
 

@@ -1,5 +1,5 @@
 // Tests of the tremor filter (src/core/vr/median_filter.h), seed 003 section III.
-#include "core/vr/median_filter.h"
+#include "seeds/seed003/pure/median_filter.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/random.h"
-#include "core/vr/rotations.h"
+#include "seeds/seed003/pure/rotations.h"
 
 namespace teletwin::vr {
 namespace {

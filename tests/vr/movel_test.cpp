@@ -1,5 +1,5 @@
 // Tests of the movel emulation (src/core/vr/movel.h).
-#include "core/vr/movel.h"
+#include "robots/ur5/movel.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/vr/rotations.h"
+#include "seeds/seed003/pure/rotations.h"
 
 namespace teletwin::vr {
 namespace {

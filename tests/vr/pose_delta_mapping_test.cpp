@@ -1,5 +1,5 @@
 // Tests of seed 003 eq. 7 and the clutch / trigger logic (src/core/vr/pose_delta_mapping.h).
-#include "core/vr/pose_delta_mapping.h"
+#include "seeds/seed003/pure/pose_delta_mapping.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "core/random.h"
-#include "core/vr/rotations.h"
+#include "seeds/seed003/pure/rotations.h"
 
 namespace teletwin::vr {
 namespace {

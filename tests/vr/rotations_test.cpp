@@ -1,5 +1,5 @@
 // Tests of seed 003 eqs. 1-5, 8, 9 (src/core/vr/rotations.h).
-#include "core/vr/rotations.h"
+#include "seeds/seed003/pure/rotations.h"
 
 #include <gtest/gtest.h>
 

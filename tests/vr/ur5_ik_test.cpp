@@ -1,12 +1,12 @@
 // Tests of the UR5 FK and closed-form IK (src/core/vr/ur5_ik.h).
-#include "core/vr/ur5_ik.h"
+#include "robots/ur5/ur5_ik.h"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 
 #include "core/random.h"
-#include "core/vr/rotations.h"
+#include "seeds/seed003/pure/rotations.h"
 
 namespace teletwin::vr {
 namespace {

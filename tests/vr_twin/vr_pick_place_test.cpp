@@ -8,9 +8,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/vr/ur5_ik.h"
-#include "robots/ur/ur_controller.h"
+#include "robots/ur5/ur5_ik.h"
+#include "robots/ur5/ur_controller.h"
 #include "scenario/trial.h"
+#include "scenario/twin_driver.h"
 
 namespace teletwin {
 namespace {
@@ -77,7 +78,7 @@ TEST(VrPickPlace, ObstacleHitFails) {
 
 TEST(VrPickPlace, BadKeysAreNamed) {
   try {
-    RunScenario("scenarios/vr_pick_place_a.yaml", {"plugins.0.alpha=-1"});
+    RunScenario("scenarios/vr_pick_place_a.yaml", {"plugins.0.mapping.alpha=-1"});
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("alpha"), std::string::npos) << e.what();
@@ -87,8 +88,10 @@ TEST(VrPickPlace, BadKeysAreNamed) {
 // movel through the MuJoCo twin: straight flange line, joint speeds under the limit
 TEST(UrController, MovelOnTheTwinIsStraightAndWithinSpeedLimits) {
   Trial t(LoadScenario("scenarios/vr_pick_place_a.yaml", {"plugins=[]", "operator.model=none"}));
-  UrController ur(&t.Twin(), {}, &t.Events());
-  t.AddObserver(&ur);
+  // the robot end's own UR controller emulation (behind the link, in front of the twin)
+  auto* ur_ptr = dynamic_cast<UrController*>(dynamic_cast<TwinRobotEnd&>(t.Robot()).Controller());
+  ASSERT_NE(ur_ptr, nullptr);
+  UrController& ur = *ur_ptr;
   JointState s;
   ASSERT_EQ(t.Twin().Read(0, s), PortStatus::kOk);
   const Pose X0 = vr::UrForwardKinematics(s.q_rad);
@@ -127,7 +130,7 @@ operator:
 plugins:
   - type: vr_teleop
     name: teleop
-    alpha: 1
+    mapping: {alpha: 1}
 )";
   const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "vr_alpha1";
   fs::create_directories(dir);

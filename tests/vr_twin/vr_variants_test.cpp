@@ -16,17 +16,30 @@ TrialResult RunTask(const std::string& file, const std::vector<std::string>& set
 
 TEST(VrVariants, DelayedLinkStillSucceedsButTakesLonger) {
   const TrialResult near = RunTask("scenarios/vr_pick_place_a.yaml", {});
-  const TrialResult remote = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05", "link.jitter_s=0.01"});
+  const TrialResult remote = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05"});
   ASSERT_TRUE(near.success) << near.failure;
   ASSERT_TRUE(remote.success) << remote.failure;
-  // the operator sees the robot 50-60 ms late each way and waits for it to settle at subgoals
+  // the operator sees the robot 50 ms late and waits for it to settle at subgoals
   EXPECT_GT(remote.metrics.at("task.task_time_s"), near.metrics.at("task.task_time_s") + 1.0);
   EXPECT_EQ(remote.metrics.at("robot.safety_stops"), 0);
 }
 
+TEST(VrVariants, JitterOnTheLinkBreaksTheMovelStream) {
+  // The movel targets cross the link to the UR controller at the robot end (as URScript does):
+  // with 10 ms of jitter on an 8 ms stream, targets bunch up and gaps open, each gap lets the
+  // running movel arrive and stop, and the next one starts from rest. The task slows down or
+  // times out; the same delay without jitter does not (previous test).
+  const TrialResult steady = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05"});
+  const TrialResult jittered = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05", "link.jitter_s=0.01"});
+  ASSERT_TRUE(steady.success) << steady.failure;
+  if (jittered.success) EXPECT_GT(jittered.metrics.at("task.task_time_s"), steady.metrics.at("task.task_time_s") + 2.0);
+  EXPECT_GT(jittered.metrics.at("teleop.clutches"), steady.metrics.at("teleop.clutches"));
+  EXPECT_EQ(jittered.metrics.at("robot.safety_stops"), 0);
+}
+
 TEST(VrVariants, SeedEulerFormEqualsCompositionForTheOperatorsYawOnlyTurns) {
   const TrialResult composed = RunTask("scenarios/vr_pick_place_c.yaml", {});
-  const TrialResult seed_form = RunTask("scenarios/vr_pick_place_c.yaml", {"plugins.0.orientation_mode=seed_euler_add"});
+  const TrialResult seed_form = RunTask("scenarios/vr_pick_place_c.yaml", {"plugins.0.mapping.orientation_mode=seed_euler_add"});
   ASSERT_TRUE(composed.success) << composed.failure;
   ASSERT_TRUE(seed_form.success) << seed_form.failure;
   EXPECT_LE(seed_form.metrics.at("task.final_yaw_error_deg"), 10.0);

@@ -1,0 +1,21 @@
+// What each robot module (src/robots/<id>/) adds to the registry: its controller emulation at the
+// robot end of driver `twin`, and (later) its drivers for the real controller.
+
+#include "robots/ur5/ur_controller.h"
+#include "scenario/registry.h"
+
+namespace teletwin {
+
+void RegisterRobotModules(Registry& registry) {
+  // UR5: URScript movel/servol at the controller's 8 ms cycle (seed 003)
+  registry.AddController(
+      "ur5",
+      [](RobotPort* twin, const ScenarioConfig& s, EventLog* events) -> std::unique_ptr<ControllerEmulation> {
+        UrControllerConfig c;
+        c.movel.period_s = s.robot_cycle_s;
+        return std::make_unique<UrController>(twin, c, events);
+      },
+      "robot module ur5 (src/robots/ur5)");
+}
+
+}  // namespace teletwin

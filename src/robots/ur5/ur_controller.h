@@ -1,0 +1,101 @@
+#pragma once
+// Emulation of the UR controller's motion commands at the robot end, behind the link (seed 003
+// sends every target "with movel command by URScript"): a RobotPort in front of the twin that
+// takes LinearMove commands, runs vr::Movel every control cycle (UR CB: 8 ms) under the tool speed
+// v and acceleration a the command carries, solves each sample with the closed-form UR5 IK
+// (nearest solution; joint speed limits kept by shortening the step) and sends the joint setpoint
+// to the port behind it (the twin, whose Send enforces ranges and speed limits again) as a joint
+// stream sample. Joint and gripper commands pass through unchanged; Hold stops the move.
+//
+//   LinearMove{stream = false}  one movel from the current setpoint to X, ends at rest on X;
+//   LinearMove{stream = true}   a stream, one target per cycle (the seed's teleoperation): each
+//                               replaces the running move by a new line from the current setpoint
+//                               to X, carrying the current tool speed (a new URScript movel
+//                               interrupting the previous one).
+// The same emulation is what a UR controller emulator would expose on real sockets. Every call
+// returns a status and never throws. Pure code (no MuJoCo).
+
+#include <map>
+#include <string>
+
+#include "core/event_log.h"
+#include "robots/ur5/movel.h"
+#include "robots/ur5/ur5_ik.h"
+#include "robots/robot_port.h"
+
+namespace teletwin {
+
+// parameters of the UR controller emulation
+struct UrControllerConfig {
+  vr::MovelConfig movel{};  // period, tool limits; joint speed limits are taken from the port
+  vr::UrDh dh{};            // kinematics of the arm (UR5 defaults)
+};
+
+class UrController : public ControllerEmulation {
+ public:
+  // borrows the inner port (and the event log, may be null); throws std::invalid_argument when
+  // the inner arm is not a 6-joint arm or the movel config is bad
+  UrController(RobotPort* inner, UrControllerConfig config, EventLog* events,
+               std::string name = "ur_controller");
+
+  // RobotPort: a LinearMove is a MoveL or ServoL; a joint command cancels any movel and passes
+  // through; the state is the controller's own (the twin behind it)
+  std::string Name() const override { return name_; }
+  const RobotInfo& Info() const override { return inner_->Info(); }
+  PortStatus Activate(double now_s) override { return inner_->Activate(now_s); }
+  PortStatus Deactivate(double now_s) override;
+  using RobotPort::Read;
+  PortStatus Read(double now_s) override { return inner_->Read(now_s); }
+  const JointState& State() const override { return inner_->State(); }
+  PortStatus Send(double now_s, const RobotCommand& command) override;
+
+  // starts a movel from the current setpoint to the flange target (base frame); kRefusedInvalid
+  // (with an event) when the target is not reachable, kNoData before the first robot state
+  PortStatus MoveL(double now_s, const Pose& X_Base_flange_target);
+  // streaming target (one per cycle): replaces the running move, carrying the tool speed
+  PortStatus ServoL(double now_s, const Pose& X_Base_flange_target);
+  // holds: the current setpoint becomes the target (decelerating a running move to rest)
+  PortStatus Hold(double now_s);
+  // one control cycle: advances the move and sends the joint setpoint to the inner port
+  PortStatus Cycle(double now_s);
+
+  // RobotProcess: Cycle every movel period, after the link has delivered
+  double PeriodS() const override { return config_.movel.period_s; }
+  PortStatus Advance(double now_s) override { return Cycle(now_s); }
+  void ReportMetrics(std::map<std::string, double>& metrics) const override;
+
+  // the last movel sample (joint setpoint, commanded flange pose, status)
+  const vr::MovelSample& Last() const { return movel_.Last(); }
+  // commanded joint setpoint (6) [rad]; valid once HasSetpoint()
+  const vr::Joint6& Setpoint() const { return q_cmd_; }
+  bool HasSetpoint() const { return have_q_; }
+  // largest commanded |qd_i| / limit_i seen so far
+  double MaxCommandedSpeedRatio() const { return max_cmd_speed_ratio_; }
+  // cycles whose step was shortened for a joint speed limit
+  long JointLimitedCycles() const { return joint_limited_cycles_; }
+  long UnreachableTargets() const { return unreachable_; }
+  const UrControllerConfig& Config() const { return config_; }
+
+ private:
+  bool EnsureSetpoint(double now_s);
+  PortStatus PassJoint(double now_s, const RobotCommand& command, const VecX& q_target_rad);
+  PortStatus Start(double now_s, const Pose& X_target, double initial_speed_m_s);
+
+  RobotPort* inner_;
+  UrControllerConfig config_;
+  EventLog* events_;
+  std::string name_;
+  vr::Movel movel_;
+  vr::Joint6 q_cmd_ = vr::Joint6::Zero();
+  bool have_q_ = false;
+  bool active_ = false;            // a movel is running or holding
+  bool unreachable_event_ = false;  // one event per run of unreachable targets
+  double max_cmd_speed_ratio_ = 0;
+  long joint_limited_cycles_ = 0;
+  long unreachable_ = 0;
+  VecX q_send_;  // (6) the last setpoint sent
+  RobotCommand servo_ = JointServo{};  // scratch: the stream sample sent to the twin (no allocation per cycle)
+  bool sent_once_ = false;
+};
+
+}  // namespace teletwin

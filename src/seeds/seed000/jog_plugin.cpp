@@ -1,0 +1,84 @@
+#include "seeds/seed000/jog_plugin.h"
+
+#include <cmath>
+
+namespace teletwin::vms {
+
+JogPlugin::JogPlugin(std::string name, JogPluginConfig config, const mjModel* m, RobotPort* port,
+                     std::unique_ptr<JogOperator> op)
+    : name_(std::move(name)), config_(config), port_(port), op_(std::move(op)), seen_(m), cmd_(m) {
+  const int n = seen_.View().Dof();
+  q_cmd_ = VecX::Zero(n);
+  dq_ = VecX::Zero(n);
+  J_.resize(6, n);
+}
+
+PluginStatus JogPlugin::Update(TickContext& ctx) {
+  const double now = ctx.time_s;
+  state_ = port_->State();  // taken in by the loop this cycle
+  if (!state_.valid) return PluginStatus::kContinue;
+  const RobotView& view = cmd_.View();
+  const int tcp = view.TcpSite() >= 0 ? view.TcpSite() : view.FlangeSite();
+  if (!started_) {
+    // the jog reference starts where the robot is
+    q_cmd_ = state_.q_rad;
+    cmd_.SetJoints(q_cmd_);
+    const mjtNum* xm = cmd_.Data()->site_xmat + 9 * tcp;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R_hold_(r, c) = xm[3 * r + c];
+    started_ = true;
+  }
+  // the operator looks at the robot (fed back over the link) and holds keys
+  seen_.SetJoints(state_.q_rad);
+  op_->Update(now, seen_.TcpWorld());
+  const Vec3 keys = op_->Keys();
+  if (!keys.isZero()) {
+    jog_time_s_ += config_.period_s;
+    cmd_.SetJoints(q_cmd_);
+    // task-space increment: the held axes at the jog speed, orientation error back to R_hold
+    Vec6 dx;
+    dx.head<3>() = keys * op_->Speed() * config_.period_s;
+    const mjtNum* xm = cmd_.Data()->site_xmat + 9 * tcp;
+    Mat3 R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R(r, c) = xm[3 * r + c];
+    const Eigen::AngleAxisd err(R_hold_ * R.transpose());
+    dx.tail<3>() = 0.5 * err.angle() * err.axis();
+    view.SiteJacobian(cmd_.Data(), tcp, J_);
+    // damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 dx
+    Eigen::Matrix<double, 6, 6> A = J_ * J_.transpose();
+    A.diagonal().array() += config_.damping * config_.damping;
+    const Vec6 y = A.ldlt().solve(dx);
+    dq_.noalias() = J_.transpose() * y;
+    // joint speed limits
+    double scale = 1.0;
+    const JointLimits& lim = view.Info().limits;
+    for (int i = 0; i < dq_.size(); ++i) {
+      const double cap = config_.speed_margin * lim.max_speed_rad_s[i] * config_.period_s;
+      if (std::abs(dq_[i]) > cap) scale = std::min(scale, cap / std::abs(dq_[i]));
+    }
+    dq_ *= scale;
+    bool inside = true;
+    for (int i = 0; i < dq_.size(); ++i) {
+      const double q = q_cmd_[i] + dq_[i];
+      inside = inside && q >= lim.lower_rad[i] && q <= lim.upper_rad[i];
+    }
+    if (inside) q_cmd_ += dq_;
+    else {
+      ++range_stops_;
+      if (ctx.events) ctx.events->Add(now, "jog_range_stop", name_, "a joint would leave its range");
+    }
+  }
+  std::get<JointServo>(servo_).q_rad = q_cmd_;  // a jog streams a setpoint every cycle
+  port_->Send(now, servo_);
+  return PluginStatus::kContinue;
+}
+
+void JogPlugin::ReportMetrics(std::map<std::string, double>& metrics) const {
+  metrics[name_ + ".key_presses"] = op_->KeyPresses();
+  metrics[name_ + ".jog_time_s"] = jog_time_s_;
+  metrics[name_ + ".range_stops"] = static_cast<double>(range_stops_);
+  metrics[name_ + ".targets_done"] = op_->TargetsDone();
+}
+
+}  // namespace teletwin::vms

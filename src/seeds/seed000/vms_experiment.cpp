@@ -1,0 +1,87 @@
+// `teletwin experiment vms-positioning`: seed 000 section 4.2 on the twin. Every case 1-1..1-6
+// (near site) and 2-1..2-3 (remote site) is a scenario file scenarios/vms_<case>.yaml; each
+// simulated subject repeats a case until it has `--trials` successful runs (section 4.2.1: "subjects
+// must perform the task successfully three times"; a collision is a failure), at most
+// 2 x trials + 2 attempts. Tables 4.3-4.5 are the failures per case and subject, Figs. 4.8-4.10
+// the mean and median task times (WriteExperimentTables).
+
+#include <cstdio>
+#include <iostream>
+
+#include "scenario/experiment.h"
+#include "scenario/trial.h"
+#include "seeds/seed000/vms_factories.h"
+
+namespace teletwin {
+
+// the cases of section 4.2.2 in the thesis' order
+const std::vector<std::string>& VmsPositioningCases() {
+  static const std::vector<std::string> cases = {"1-1", "1-2", "1-3", "1-4", "1-5", "1-6", "2-1", "2-2", "2-3"};
+  return cases;
+}
+
+// one attempt of a case by a subject who has already failed it `failures_before` times: after each
+// collision the subject keeps kMarginPerFailureM more height above the obstacles (docs D18)
+constexpr double kMarginPerFailureM = 0.01;
+TrialRecord RunVmsPositioningTrial(const std::string& case_id, int subject, int attempt, int failures_before,
+                                   const ExperimentOptions& o, const Registry& registry) {
+  const std::string file = DataPath("scenarios/vms_" + case_id + ".yaml");
+  // where the subject keys live: the operator model (VMS) or the jog plugin (keyboard, teach box)
+  const ScenarioConfig probe = LoadScenario(file, o.overrides);
+  std::string prefix = "operator.";
+  if (probe.operator_model != "vms_human") {
+    for (size_t i = 0; i < probe.plugins.size(); ++i)
+      if (probe.plugins[i].type == "vms_jog") prefix = "plugins." + std::to_string(i) + ".";
+  }
+  TrialRecord r;
+  r.case_id = case_id;
+  r.subject = subject;
+  r.trial = attempt;
+  r.seed = TrialSeed(o.seed, case_id, subject, attempt);
+  std::vector<std::string> sets = o.overrides;
+  sets.push_back("seed=" + std::to_string(r.seed));
+  sets.push_back(prefix + "subject=" + std::to_string(subject));
+  sets.push_back(prefix + "subject_seed=" + std::to_string(o.seed));
+  const vms::HumanParams hp =
+      SubjectParams(LoadSubjects(DataPath("config/subjects_seed000.yaml")), subject, o.seed, &r.subject_profile);
+  if (failures_before > 0) {
+    char margin[64];
+    std::snprintf(margin, sizeof margin, "%.17g", hp.obstacle_margin_m + kMarginPerFailureM * failures_before);
+    sets.push_back(prefix + "clearance_m=" + margin);
+  }
+  ScenarioConfig config = LoadScenario(file, sets);
+  Trial trial(std::move(config), registry);
+  const TrialResult res = trial.Run();
+  r.success = res.success;
+  r.failure = res.failure;
+  auto it = res.metrics.find("task.task_time_s");
+  r.time_s = it != res.metrics.end() ? it->second : 0.0;
+  for (const char* k : {"task.contacts", "task.targets_reached", "sim.time_s", "robot.max_speed_ratio", "link.commands_lost"})
+    if (auto m = res.metrics.find(k); m != res.metrics.end()) r.metrics[k] = m->second;
+  return r;
+}
+
+ExperimentInfo VmsPositioningExperiment() {
+  ExperimentInfo info;
+  info.name = "vms-positioning";
+  info.summary = "seed 000 positioning task: VMS, keyboard and teach box at the near and remote site (Tables 4.3-4.5)";
+  info.run = [](const ExperimentOptions& o, const Registry& registry) {
+    std::vector<TrialRecord> out;
+    for (const std::string& c : VmsPositioningCases())
+      for (int s = 0; s < o.subjects; ++s) {
+        int successes = 0, failures = 0;
+        for (int a = 0; a < 2 * o.trials + 2 && successes < o.trials; ++a) {
+          out.push_back(RunVmsPositioningTrial(c, s, a, failures, o, registry));
+          successes += out.back().success;
+          failures += !out.back().success;
+          if (!o.quiet)
+            std::cerr << "case " << c << " subject " << s << " attempt " << a << ": "
+                      << (out.back().success ? "ok " + std::to_string(out.back().time_s) + " s" : out.back().failure) << "\n";
+        }
+      }
+    return out;
+  };
+  return info;
+}
+
+}  // namespace teletwin

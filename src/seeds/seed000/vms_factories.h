@@ -1,0 +1,50 @@
+#pragma once
+// Seed 000 in scenarios: the YAML readers of config/seed000.yaml and config/subjects_seed000.yaml,
+// and the registration of the plugin types `vms`, `vms_task_monitor`, `vms_jog` and the operator
+// model `vms_human` (docs/SEED000.md, "On the twin").
+
+#include <string>
+#include <vector>
+
+#include "seeds/seed000/pure/gesture_recognizer.h"
+#include "seeds/seed000/pure/vms_config.h"
+#include "seeds/seed000/reach_model.h"
+#include "seeds/seed000/subject_profile.h"
+#include "scenario/registry.h"
+
+namespace teletwin {
+
+// config/seed000.yaml read strictly
+struct Seed000Params {
+  vms::VmsConfig vms;
+  vms::GestureConfig gesture;
+  double glove_rate_hz = 60;
+  double glove_resolution = 1.0 / 255.0;
+  double tracker_rate_hz = 40;
+  double tracker_latency_s = 0.004;
+};
+// throws ConfigError naming the file, line, key and value
+Seed000Params LoadSeed000Config(const std::string& path);
+
+// one subject of config/subjects_seed000.yaml
+struct SubjectEntry {
+  std::string id;       // "A"
+  std::string profile;  // "novice"
+};
+struct SubjectsFile {
+  std::vector<vms::SubjectProfile> profiles;
+  std::vector<SubjectEntry> subjects;
+};
+// throws ConfigError naming the file, line, key and value
+SubjectsFile LoadSubjects(const std::string& path);
+// subject number s (0-based; beyond the listed ones the list repeats with new draws): its profile
+// name and parameters, drawn from Rng(subject_seed, "subject/<s>")
+vms::HumanParams SubjectParams(const SubjectsFile& file, int s, uint64_t subject_seed, std::string* profile_name = nullptr);
+
+// target ball centres (geoms target1..N) and obstacle boxes (geoms obstacle*, world boxes) of a scene
+void ReadPositioningScene(const mjModel* m, std::vector<Vec3>& targets, std::vector<vms::ObstacleBox>& obstacles);
+
+// registers the seed 000 plugin types and operator model
+void RegisterVms(Registry& registry);
+
+}  // namespace teletwin

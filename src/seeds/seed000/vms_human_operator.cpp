@@ -1,0 +1,198 @@
+#include "seeds/seed000/vms_human_operator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace teletwin::vms {
+namespace {
+constexpr int8_t kActionGrasp = 2;     // HandAction::kGrasp
+constexpr int8_t kActionRejected = 5;  // HandAction::kRejected
+constexpr int kRight = 1;
+constexpr double kFlexOpen = 0.1, kFlexClosed = 0.9;  // well outside the 0.4 / 0.6 band (D7)
+}  // namespace
+
+VmsHumanOperator::VmsHumanOperator(VmsHumanTask task, HumanParams params, uint64_t seed)
+    : task_(std::move(task)), p_(params), seed_(seed), rng_(seed, "vms_human"),
+      tremor_(params.tremor_amplitude_m, params.tremor_frequency_hz, rng_) {
+  sub_.p0 = sub_.p1 = task_.p_Tracker_rest_m[kRight];
+}
+
+Vec3 VmsHumanOperator::Perceive(const Vec3& p) {
+  const double s = p_.perception_noise_m;
+  const double x = rng_.Normal(0, s), y = rng_.Normal(0, s), z = rng_.Normal(0, s);
+  return p + Vec3(x, y, z);
+}
+
+double VmsHumanOperator::FlexAt(double t) const {
+  const double tau = p_.gesture_time_s > 0 ? (t - flex_t0_) / p_.gesture_time_s : 1.0;
+  return flex_from_ + (flex_to_ - flex_from_) * MinimumJerk(tau);
+}
+
+void VmsHumanOperator::StartSub(double t, const Vec3& goal_tracker, double virtual_distance_m, double width_m) {
+  sub_.p0 = sub_.At(t);
+  sub_.p1 = goal_tracker;
+  sub_.t0_s = t;
+  sub_.duration_s = FittsTime(p_.fitts_a_s, p_.fitts_b_s_per_bit, virtual_distance_m, width_m);
+}
+
+void VmsHumanOperator::PlanPath() {
+  // the route of the tip: from where it is, through each ball, past the obstacles
+  path_.clear();
+  path_target_.clear();
+  Vec3 from = scene_->p_World_tcp_virtual_m;
+  for (size_t i = static_cast<size_t>(targets_done_); i < task_.targets_m.size(); ++i) {
+    const std::vector<Vec3> leg = TipPath(from, task_.targets_m[i], task_.obstacles, task_.clearance_m);
+    for (size_t k = 0; k < leg.size(); ++k) {
+      path_.push_back(leg[k]);
+      path_target_.push_back(k + 1 == leg.size() ? static_cast<int>(i) : -1);
+    }
+    from = task_.targets_m[i];
+  }
+  path_i_ = 0;
+}
+
+void VmsHumanOperator::Decide(double t) {
+  const VmsSceneView& s = *scene_;
+  const double react = p_.reaction_time_s;
+  switch (phase_) {
+    case HumanPhase::kStart: {
+      // look at the scene (and past the drawn obstacles), then reach for the tip
+      if (!started_) {
+        started_ = true;
+        next_decision_s_ = t + react + (task_.view_occluded ? p_.view_adjust_s : 0.0);
+        return;
+      }
+      phase_ = HumanPhase::kReach;
+      [[fallthrough]];
+    }
+    case HumanPhase::kReach: {
+      const Vec3 tip = Perceive(s.p_World_tcp_virtual_m);
+      const Vec3 hand = s.p_World_hand_m[kRight];
+      if (s.in_selection[kRight] && (tip - hand).norm() < task_.grasp_width_m && sub_.End() <= t) {
+        // close the fist: gesture 0 (section 3.2)
+        phase_ = HumanPhase::kClose;
+        flex_from_ = FlexAt(t), flex_to_ = kFlexClosed, flex_t0_ = t;
+        close_checks_ = 0;
+        next_decision_s_ = t + p_.gesture_time_s + 0.06;
+        return;
+      }
+      if (sub_.End() > t) ++corrections_;
+      // relative to the virtual hand the operator sees (a fixture may have shifted it, D10)
+      const Vec3 goal = sub_.At(t) + s.R_World_View.transpose() * (tip - hand) / s.hand_scale;
+      StartSub(t, goal, (tip - hand).norm(), task_.grasp_width_m);
+      next_decision_s_ = sub_.End() + react;
+      return;
+    }
+    case HumanPhase::kClose: {
+      if (s.action[kRight] == kActionGrasp) {
+        phase_ = HumanPhase::kDrag;
+        PlanPath();
+        wait_started_s_ = -1;
+        next_decision_s_ = t;  // plan the first drag at once
+        Decide(t);
+        return;
+      }
+      if (s.action[kRight] == kActionRejected || ++close_checks_ > 5) {
+        // open, look again, reach again
+        ++regrasps_;
+        flex_from_ = FlexAt(t), flex_to_ = kFlexOpen, flex_t0_ = t;
+        phase_ = HumanPhase::kReach;
+        next_decision_s_ = t + p_.gesture_time_s + react;
+        return;
+      }
+      next_decision_s_ = t + 0.05;
+      return;
+    }
+    case HumanPhase::kDrag: {
+      if (s.action[kRight] != kActionGrasp) {
+        // lost the grasp (e.g. the master was re-synchronised): open and grasp again
+        ++regrasps_;
+        flex_from_ = FlexAt(t), flex_to_ = kFlexOpen, flex_t0_ = t;
+        phase_ = HumanPhase::kReach;
+        next_decision_s_ = t + p_.gesture_time_s + react;
+        return;
+      }
+      if (path_i_ >= path_.size()) {
+        phase_ = HumanPhase::kDone;
+        return;
+      }
+      const Vec3 w = path_[path_i_];
+      const bool is_target = path_target_[path_i_] >= 0;
+      const double tol = is_target ? task_.target_tolerance_m : task_.via_tolerance_m;
+      const Vec3 tip = Perceive(s.p_World_tcp_virtual_m);
+      const Vec3 e = w - tip;
+      const bool moving = s.v_World_tcp_virtual_m_s.norm() > task_.settle_speed_m_s;
+      if (wait_started_s_ < 0) wait_started_s_ = t;
+      const bool patience = t - wait_started_s_ < task_.max_wait_s;
+      if (e.norm() < tol) {
+        // there (in the virtual scene); a ball also needs the robot itself in it
+        if (is_target && task_.wait_for_robot &&
+            (Perceive(s.p_World_tcp_measured_m) - w).norm() > 0.015 && patience) {
+          next_decision_s_ = t + 0.1;
+          return;
+        }
+        if (is_target) targets_done_ = path_target_[path_i_] + 1;
+        ++path_i_;
+        wait_started_s_ = -1;
+        next_decision_s_ = t;
+        if (path_i_ >= path_.size()) {
+          phase_ = HumanPhase::kDone;
+          return;
+        }
+        Decide(t);
+        return;
+      }
+      if (moving && patience && sub_.End() <= t && (is_target || e.norm() < 3 * tol)) {
+        next_decision_s_ = t + 0.1;  // let the virtual robot come to rest before correcting
+        return;
+      }
+      // (corrective) submovement: move the real hand by the error seen, scaled by the gain
+      const bool first = sub_.End() <= t && wait_started_s_ == t;
+      const double gain = first ? 1.0 : p_.correction_gain;
+      if (!first) ++corrections_;
+      const Vec3 delta_tracker = s.R_World_View.transpose() * (gain * e) / s.hand_scale;
+      const Vec3 here = sub_.At(t);
+      StartSub(t, here + delta_tracker, gain * e.norm(), 2 * tol);
+      next_decision_s_ = sub_.End() + (is_target ? react : 0.5 * react);
+      return;
+    }
+    case HumanPhase::kDone:
+      next_decision_s_ = 1e300;
+      return;
+  }
+}
+
+DeviceStatus VmsHumanOperator::Read(double now_s, OperatorFrame& out) {
+  if (!scene_ || !scene_->valid) return DeviceStatus::kNoData;
+  while (next_decision_s_ <= now_s) Decide(next_decision_s_);
+  // trackers: the last sample taken at the FASTRAK rate that has arrived (latency)
+  const double tt = std::floor((now_s - task_.tracker_latency_s) * task_.tracker_rate_hz) / task_.tracker_rate_hz;
+  const double tg = std::floor(now_s * task_.glove_rate_hz) / task_.glove_rate_hz;
+  out = OperatorFrame();
+  out.stamp_s = std::max(std::max(tt, 0.0), tg);
+  const double ts = std::max(tt, 0.0);
+  out.X_Tracker_point[static_cast<int>(Tracked::kRightHand)].translation() = HandAt(ts);
+  out.X_Tracker_point[static_cast<int>(Tracked::kLeftHand)].translation() = task_.p_Tracker_rest_m[0] + tremor_.At(ts + 0.37);
+  out.valid[static_cast<int>(Tracked::kRightHand)] = true;
+  out.valid[static_cast<int>(Tracked::kLeftHand)] = true;
+  // gloves: deterministic per sample instant (a hash of the sample index), quantised to 8 bits
+  const double flex = FlexAt(tg);
+  const uint64_t k = static_cast<uint64_t>(std::llround(tg * task_.glove_rate_hz));
+  Rng g(seed_ ^ Mix64(k), "glove");
+  for (int f = 0; f < 5; ++f) {
+    const double v = std::clamp(flex + task_.glove_noise * g.Normal(), 0.0, 1.0);
+    out.glove_right[f] = std::round(v / task_.glove_resolution) * task_.glove_resolution;
+    out.glove_left[f] = std::round(std::clamp(kFlexOpen + task_.glove_noise * g.Normal(), 0.0, 1.0) / task_.glove_resolution) *
+                        task_.glove_resolution;
+  }
+  return DeviceStatus::kOk;
+}
+
+DeviceStatus VmsHumanOperator::Feedback(double now_s, const OperatorFeedback& feedback) {
+  if (!bound_ && !(bound_ = channels_.Bind(feedback))) return DeviceStatus::kUnsupported;
+  channels_.Read(feedback, seen_);
+  scene_ = &seen_;
+  return DeviceStatus::kOk;
+}
+
+}  // namespace teletwin::vms

@@ -1,0 +1,91 @@
+#pragma once
+// A human operator model for the seed 000 Virtual Manipulation System (positioning task, section
+// 4.2): it watches the virtual scene (VmsSceneView, given by the VMS plugin), reaches its right
+// virtual hand to the virtual robot's tip with a minimum-jerk movement timed by Fitts' law, closes
+// the glove (gesture 0) to grasp, and drags the tip through via points above the obstacles to the
+// target balls in order, correcting intermittently from what it sees (reaction time, perception
+// noise, correction gain). Hands carry physiological tremor; the trackers are sampled at the
+// FASTRAK rate (Table 3.1, three receivers) with its latency (Table 3.2), the gloves at 60 Hz
+// with 8-bit resolution (Table 3.3).
+
+#include <array>
+#include <vector>
+
+#include "core/random.h"
+#include "devices/operator_device.h"
+#include "seeds/seed000/reach_model.h"
+#include "seeds/seed000/subject_profile.h"
+#include "seeds/seed000/vms_scene_view.h"
+
+namespace teletwin::vms {
+
+// the task and the operator's setting
+struct VmsHumanTask {
+  std::vector<Vec3> targets_m;              // ball centres in order (world, m)
+  std::vector<ObstacleBox> obstacles;       // boxes the operator steers the tip around
+  double target_tolerance_m = 0.008;        // the operator aims the tcp this close to a ball centre
+  double via_tolerance_m = 0.04;            // via points need not be hit exactly
+  double clearance_m = 0.08;                // tip height kept above an obstacle's top
+  double grasp_width_m = 0.04;              // Fitts width of the tip when reaching to grasp
+  double settle_speed_m_s = 0.03;           // the operator waits for the tip to slow below this
+  double max_wait_s = 1.0;                  // ... but at most this long before correcting
+  bool view_occluded = false;               // drawn obstacles block the view (near site, section 4.2.2)
+  bool wait_for_robot = true;               // a ball counts when the fed-back robot is in it
+  double tracker_rate_hz = 40;              // Table 3.1, three receivers
+  double tracker_latency_s = 0.004;         // Table 3.2
+  double glove_rate_hz = 60;                // Table 3.3
+  double glove_resolution = 1.0 / 255.0;    // Table 3.3 8-bit minimum dynamic range
+  double glove_noise = 0.01;                // sensor noise, rms, scaled units
+  std::array<Vec3, 2> p_Tracker_rest_m{Vec3(-0.2, 0, 0), Vec3(0.2, 0, 0)};  // hands at rest [left, right]
+};
+
+// where the operator is in the task
+enum class HumanPhase : int { kStart, kReach, kClose, kDrag, kDone };
+
+class VmsHumanOperator : public OperatorDevice {
+ public:
+  // params: the subject (drawn once per subject); seed: this trial's noise
+  VmsHumanOperator(VmsHumanTask task, HumanParams params, uint64_t seed);
+
+  std::string Name() const override { return "vms_human"; }
+  DeviceStatus Read(double now_s, OperatorFrame& out) override;
+
+  // the display the operator watches; must be set before the first Read (the VMS plugin does)
+  // perceives the virtual scene from the feedback channel (what the display shows)
+  DeviceStatus Feedback(double now_s, const OperatorFeedback& feedback) override;
+  HumanPhase Phase() const { return phase_; }
+  int TargetsDone() const { return targets_done_; }
+  int Corrections() const { return corrections_; }
+  int Regrasps() const { return regrasps_; }
+
+ private:
+  Vec3 Perceive(const Vec3& p);
+  void Decide(double t);
+  void StartSub(double t, const Vec3& goal_tracker, double virtual_distance_m, double width_m);
+  void PlanPath();
+  Vec3 HandAt(double t) const { return sub_.At(t) + tremor_.At(t); }
+  double FlexAt(double t) const;
+
+  VmsHumanTask task_;
+  HumanParams p_;
+  uint64_t seed_;
+  Rng rng_;
+  Tremor tremor_;
+  const VmsSceneView* scene_ = nullptr;  // &seen_ once the display has shown something
+  VmsSceneView seen_;
+  VmsSceneChannels channels_;
+  bool bound_ = false;
+  HumanPhase phase_ = HumanPhase::kStart;
+  Submovement sub_;                     // right hand, tracker frame
+  double next_decision_s_ = 0;
+  double flex_from_ = 0.1, flex_to_ = 0.1, flex_t0_ = 0;
+  double wait_started_s_ = -1;
+  std::vector<Vec3> path_;              // remaining waypoints of the tip
+  std::vector<int> path_target_;        // target index of each waypoint, -1 for a via point
+  size_t path_i_ = 0;
+  int targets_done_ = 0, corrections_ = 0, regrasps_ = 0;
+  int close_checks_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace teletwin::vms

@@ -1,0 +1,48 @@
+#pragma once
+// What an operator sees of the seed 000 virtual scene on the display: the virtual robot (the
+// master), the virtual hands and the robot as fed back over the link. The VMS plugin fills it
+// every robot cycle; operator models read it (a human watching the screen). World frame, SI.
+
+#include <array>
+#include <cstdint>
+
+#include "core/types.h"
+#include "devices/operator_feedback.h"
+
+namespace teletwin::vms {
+
+struct VmsSceneView {
+  bool valid = false;                                     // filled at least once
+  double stamp_s = 0;                                     // time of the last update
+  Vec3 p_World_tcp_virtual_m = Vec3::Zero();              // the virtual robot's (master's) tcp
+  Vec3 p_World_tcp_measured_m = Vec3::Zero();             // tcp of the fed-back theta (delayed at remote site)
+  Vec3 v_World_tcp_virtual_m_s = Vec3::Zero();            // master tcp velocity (finite difference)
+  std::array<Vec3, 2> p_World_hand_m{Vec3::Zero(), Vec3::Zero()};   // virtual hands (after fixture), [left, right]
+  std::array<int8_t, 2> action{};                         // HandAction of each hand, as int
+  std::array<bool, 2> in_selection{};                     // hand within the selection region
+  // eq. 3.1 as the operator has learned it in training: p_v = init_v + s R (p_tracker - init_tracker)
+  double hand_scale = 1.0;
+  Mat3 R_World_View = Mat3::Identity();
+  std::array<Vec3, 2> p_World_hand_init_m{Vec3::Zero(), Vec3::Zero()};
+  std::array<Vec3, 2> p_Tracker_hand_init_m{Vec3::Zero(), Vec3::Zero()};
+
+  // tracker position (m) that puts virtual hand `h` at p_World (m): the inverse of eq. 3.1
+  Vec3 TrackerFor(int h, const Vec3& p_World_m) const {
+    return p_Tracker_hand_init_m[h] + R_World_View.transpose() * (p_World_m - p_World_hand_init_m[h]) / hand_scale;
+  }
+};
+
+// The scene's channels on the operator feedback (names "vms.*"): declared by the VMS plugin,
+// bound by the operator model; values are copied exactly, so what is perceived is what was shown.
+struct VmsSceneChannels {
+  int valid = -1, stamp = -1, tcp_virtual = -1, tcp_measured = -1, v_tcp_virtual = -1, hand_scale = -1, R = -1;
+  std::array<int, 2> hand{-1, -1}, action{-1, -1}, in_selection{-1, -1}, hand_init{-1, -1}, tracker_init{-1, -1};
+
+  void Declare(OperatorFeedback& fb);
+  // finds the channels; false when the feedback does not carry a VMS scene
+  bool Bind(const OperatorFeedback& fb);
+  void Write(const VmsSceneView& scene, OperatorFeedback& fb) const;
+  void Read(const OperatorFeedback& fb, VmsSceneView& scene) const;
+};
+
+}  // namespace teletwin::vms
