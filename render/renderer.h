@@ -8,7 +8,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "render/camera_spec.h"
+#include "core/camera_spec.h"
 #include "render/image.h"
 #include "render/osmesa_context.h"
 #include "render/overlay.h"

@@ -9,7 +9,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "render/camera_spec.h"
+#include "core/camera_spec.h"
 #include "render/frame_scheduler.h"
 #include "render/overlay.h"
 #include "render/renderer.h"
