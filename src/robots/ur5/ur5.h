@@ -1,0 +1,35 @@
+#pragma once
+// Universal Robots UR5 (CB series, seed 003): its numbers and kinematics, the one source of both
+// (models/robots/ur5.xml holds the same values for MuJoCo; tests/robots checks they agree).
+// Base frame = UR's DH base frame; flange = DH frame 6.
+//
+// Inverse kinematics: the closed form of core/vr/ur5_ik.h (vr::UrInverseKinematicsAll), wrapped;
+// no spherical wrist (d5, d6 offsets), 8 branches. Branch signs, from the solution:
+// S+ / S- the wrist centre p5 = p - d6 z6 on the +x1 / -x1 side of joint 1's plane
+// (p5 . (cos q1, sin q1, 0) >= 0 / < 0); E+ / E- sin(elbow) >= 0 / < 0; W+ / W- sin(wrist_2)
+// >= 0 / < 0. Singular: wrist (|sin wrist_2| < 1e-9: wrist_3 from the hint, 0 in Solve),
+// shoulder (|p5_xy| within 1e-9 m of d4: both shoulder branches merge), elbow (|cos elbow|
+// within 1e-9 of 1), with the thresholds of core/vr/ur5_ik.h.
+
+#include "robots/arm.h"
+
+namespace teletwin {
+
+// the UR5's numbers (sources in ur5.cpp)
+ArmSpec Ur5Spec();
+
+// forward from core's Ur5Chain, inverse by vr::UrInverseKinematicsAll (UR5 DH defaults)
+class Ur5Kinematics final : public ArmKinematics {
+ public:
+  Ur5Kinematics(VecX lower_rad, VecX upper_rad);
+
+  Pose Fk(const VecX& q_rad) const override;
+
+ protected:
+  std::vector<IkSolution> Branches(const Pose& X_BaseFlange, const VecX& hint_rad) const override;
+};
+
+// spec + kinematics
+Arm MakeUr5Arm();
+
+}  // namespace teletwin
