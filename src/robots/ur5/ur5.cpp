@@ -50,7 +50,7 @@ std::vector<IkSolution> Ur5Kinematics::Branches(const Pose& X_BaseFlange, const 
     const vr::Joint6& q = all.q_rad[k];
     IkSolution s;
     s.q_rad = q;
-    const bool shoulder_minus = p5.x() * std::cos(q[0]) + p5.y() * std::sin(q[0]) < 0.0;
+    const bool shoulder_minus = p5.x() * std::cos(q[0]) + p5.y() * std::sin(q[0]) > 0.0;
     const bool elbow_minus = std::sin(q[2]) < 0.0;
     const bool wrist_minus = std::sin(q[4]) < 0.0;
     s.branch = 4 * shoulder_minus + 2 * elbow_minus + wrist_minus;
