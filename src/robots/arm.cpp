@@ -113,7 +113,10 @@ const Arm& ArmById(const std::string& id) {
   for (const Arm& arm : Arms())
     if (arm.spec.id == id) return arm;
   std::string known;
-  for (const std::string& k : ArmIds()) known += (known.empty() ? "" : ", ") + k;
+  for (const std::string& k : ArmIds()) {
+    if (!known.empty()) known += ", ";
+    known += k;
+  }
   throw std::invalid_argument("unknown robot '" + id + "' (known robots: " + known + ")");
 }
 
