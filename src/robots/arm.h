@@ -15,8 +15,9 @@
 //    has within_limits = false. Joints whose range spans more than 2 pi (UR5 +-360 deg, KR6 A6
 //    +-350 deg, RV-2A J6 +-200 deg) have further equivalents; Nearest() chooses among them.
 //  - Singular poses get one deterministic representative instead of a continuum: at a wrist
-//    singularity (the two roll axes aligned) the first roll joint keeps the hint (0 in Solve,
-//    the seed in Nearest) and the last one carries the rest; at a shoulder singularity (wrist
+//    singularity (two axes aligned) one of them keeps the hint (0 in Solve, the seed in
+//    Nearest: joint 4 of the RV-2A and KR6, wrist_3 of the UR5) and the other carries the rest;
+//    at a shoulder singularity (wrist
 //    centre on the first axis) joint 1 keeps the hint; merged branches are reported once. Such
 //    solutions carry the matching IkSingularity flag.
 //  - An unreachable pose gives an empty list.
