@@ -17,9 +17,8 @@
 //  - Singular poses get one deterministic representative instead of a continuum: at a wrist
 //    singularity (two axes aligned) one of them keeps the hint (0 in Solve, the seed in
 //    Nearest: joint 4 of the RV-2A and KR6, wrist_3 of the UR5) and the other carries the rest;
-//    at a shoulder singularity (wrist
-//    centre on the first axis) joint 1 keeps the hint; merged branches are reported once. Such
-//    solutions carry the matching IkSingularity flag.
+//    at a shoulder singularity (wrist centre on the first axis) joint 1 keeps the hint; merged
+//    branches are reported once. Such solutions carry the matching IkSingularity flag.
 //  - An unreachable pose gives an empty list.
 
 #include <memory>
