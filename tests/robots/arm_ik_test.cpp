@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "core/random.h"
-#include "core/vr/ur5_ik.h"
+#include "robots/ur5/ur5_ik.h"
 #include "robots/arm.h"
 #include "twin/mujoco_model.h"
 #include "twin/robot_view.h"
@@ -211,7 +211,7 @@ TEST_P(ArmIkTest, WristSingularPosesKeepTheSeed) {
   }
   EXPECT_LT(worst_q, kSameQTol_rad);
   if (GetParam() == "ur5") {
-    // KNOWN LIMITATION of vr::UrInverseKinematicsAll (core/vr/ur5_ik.cpp, not changed here): it
+    // KNOWN LIMITATION of vr::UrInverseKinematicsAll (robots/ur5/ur5_ik.cpp, not changed here): it
     // takes sin(theta5) from acos(c5), which cannot resolve below ~1.5e-8 (acos(1 - 1 ulp)), so
     // its 1e-9 singular test passes only when c5 rounds to exactly +-1; otherwise theta6 comes
     // from rounding noise: the seed's branch pair is then either dropped by its 1e-6 branch

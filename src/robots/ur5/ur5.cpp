@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/kinematic_chain.h"
-#include "core/vr/ur5_ik.h"
+#include "robots/ur5/ur5_ik.h"
 
 namespace teletwin {
 

@@ -3,13 +3,13 @@
 // (models/robots/ur5.xml holds the same values for MuJoCo; tests/robots checks they agree).
 // Base frame = UR's DH base frame; flange = DH frame 6.
 //
-// Inverse kinematics: the closed form of core/vr/ur5_ik.h (vr::UrInverseKinematicsAll), wrapped;
+// Inverse kinematics: the closed form of robots/ur5/ur5_ik.h (vr::UrInverseKinematicsAll), wrapped;
 // no spherical wrist (d5, d6 offsets), 8 branches. Branch signs, from the solution:
 // S+ / S- the wrist centre p5 = p - d6 z6 on the -x1 / +x1 side of joint 1 (p5 . (cos q1,
 // sin q1, 0) <= 0 / > 0; a2 < 0, so -x1 is where the upper arm points at shoulder_lift = 0, and
 // the home pose is S+); E+ / E- sin(elbow) >= 0 / < 0; W+ / W- sin(wrist_2) >= 0 / < 0. Singular: wrist (|sin wrist_2| < 1e-9: wrist_3 from the hint, 0 in Solve),
 // shoulder (|p5_xy| within 1e-9 m of d4: both shoulder branches merge), elbow (|cos elbow|
-// within 1e-9 of 1), with the thresholds of core/vr/ur5_ik.h.
+// within 1e-9 of 1), with the thresholds of robots/ur5/ur5_ik.h.
 
 #include "robots/arm.h"
 
