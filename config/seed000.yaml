@@ -1,5 +1,5 @@
 # seed 000 — Virtual Manipulation System (VMS) for the Mitsubishi RV-2A.
-# Defaults of teletwin::vms::VmsConfig (src/core/vms/vms_config.h); tests/vms/config_test.cpp
+# Defaults of teletwin::vms::VmsConfig (src/seeds/seed000/pure/vms_config.h); tests/vms/config_test.cpp
 # checks that the two agree. Units are in the key names; degrees only where the seed gives them.
 # Decisions Dn and misprints Mn: docs/SEED000.md.
 
@@ -13,14 +13,9 @@ inertia_table: [15, 10, 5, 20, 1, 1]        # Table 4.1 I_1..I_6 as printed ("kg
 damping_table: [100, 100, 100, 300, 50, 50] # Table 4.1 b_1..b_6 as printed ("N s/deg")
 table_to_si_scale: 0.01         # D5: I_i [N m s^2/rad] = 0.01 * table, b_i [N m s/rad] = 0.01 * table
 
-# --- Table 3.4: RV-2A specifications (J2 convention of seed 000: -45..+135 deg) ---
-lower_deg: [-160, -45, 50, -160, -120, -200]   # Table 3.4 working area, lower bounds
-upper_deg: [160, 135, 170, 160, 120, 200]      # Table 3.4 working area, upper bounds
-max_speed_deg_s: [150, 150, 180, 240, 180, 330] # Table 3.4 maximum speed
-max_accel_deg_s2: [600, 600, 720, 960, 720, 1320] # not in the seed (D6): full speed in 0.25 s
-
-# --- section 3.4: robot controller ---
-cycle_s: 0.0071                 # section 3.4 "motion movement control cycle, about 7.1 ms"
+# --- Table 3.4 (RV-2A working area, maximum speeds) and the 7.1 ms controller cycle ---
+# are the RV-2A's own numbers: its robot module src/robots/rv2a/rv2a.cpp holds them (the one source;
+# tests/robots holds models/robots/rv2a.xml to them), and the VMS takes them from the robot end.
 
 # --- sections 2.3, 4.2: virtual fixture per scenario (cases 1-1/1-3/2-1 on, 1-2/1-4/2-2 off) ---
 fixture: off                    # off | sphere | tunnel

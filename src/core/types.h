@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <numbers>
 
 namespace teletwin {
@@ -21,5 +22,12 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 constexpr double DegToRad(double deg) { return deg * kDegToRad; }
 constexpr double RadToDeg(double rad) { return rad * kRadToDeg; }
+
+// wraps an angle to (-pi, pi] [rad]
+inline double WrapAngle(double angle_rad) {
+  double a = std::remainder(angle_rad, 2.0 * std::numbers::pi);  // in [-pi, pi]
+  if (a <= -std::numbers::pi) a += 2.0 * std::numbers::pi;
+  return a;
+}
 
 }  // namespace teletwin

@@ -14,8 +14,18 @@ constexpr int kColumns = 1 + kTrackedCount * kPointColumns + 10 + 1 + 2;
 
 }  // namespace
 
-std::string OperatorFramesToCsv(const std::vector<OperatorFrame>& frames) {
-  std::string out = "# teletwin operator v1\nstamp_s";
+bool SameFrame(const OperatorFrame& a, const OperatorFrame& b) {
+  if (a.stamp_s != b.stamp_s || a.valid != b.valid || a.glove_left != b.glove_left || a.glove_right != b.glove_right ||
+      a.buttons != b.buttons || a.trigger_left != b.trigger_left || a.trigger_right != b.trigger_right)
+    return false;
+  for (int i = 0; i < kTrackedCount; ++i)
+    if (!(a.X_Tracker_point[i].matrix().array() == b.X_Tracker_point[i].matrix().array()).all()) return false;
+  return true;
+}
+
+std::string OperatorFramesToCsv(const OperatorRecording& recording) {
+  const std::vector<OperatorFrame>& frames = recording.frames;
+  std::string out = "# teletwin operator v2\nread_s,stamp_s";
   for (int i = 0; i < kTrackedCount; ++i) {
     const std::string p = ToString(static_cast<Tracked>(i));
     for (const char* c : {".valid", ".x", ".y", ".z", ".qw", ".qx", ".qy", ".qz"}) out += "," + p + c;
@@ -24,8 +34,9 @@ std::string OperatorFramesToCsv(const std::vector<OperatorFrame>& frames) {
   for (int f = 0; f < 5; ++f) out += ",glove_right." + std::to_string(f);
   out += ",buttons,trigger_left,trigger_right\n";
   char buf[96];  // two %.17g numbers and separators
-  for (const auto& fr : frames) {
-    std::snprintf(buf, sizeof(buf), "%.17g", fr.stamp_s);
+  for (size_t row = 0; row < frames.size(); ++row) {
+    const OperatorFrame& fr = frames[row];
+    std::snprintf(buf, sizeof(buf), "%.17g,%.17g", recording.read_s[row], fr.stamp_s);
     out += buf;
     for (int i = 0; i < kTrackedCount; ++i) {
       const Pose& X = fr.X_Tracker_point[i];
@@ -47,10 +58,12 @@ std::string OperatorFramesToCsv(const std::vector<OperatorFrame>& frames) {
   return out;
 }
 
-std::vector<OperatorFrame> ReadOperatorCsv(const std::string& path) {
+OperatorRecording ReadOperatorCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open operator recording '" + path + "'");
-  std::vector<OperatorFrame> frames;
+  OperatorRecording rec;
+  std::vector<OperatorFrame>& frames = rec.frames;
+  bool with_read = false;
   std::string line;
   int lineno = 0;
   bool header = false;
@@ -58,7 +71,9 @@ std::vector<OperatorFrame> ReadOperatorCsv(const std::string& path) {
     ++lineno;
     if (line.empty() || line[0] == '#') continue;
     if (!header) {
-      if (line.rfind("stamp_s,", 0) != 0) throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected the stamp_s header");
+      with_read = line.rfind("read_s,stamp_s,", 0) == 0;
+      if (!with_read && line.rfind("stamp_s,", 0) != 0)
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected the read_s,stamp_s (v2) or stamp_s (v1) header");
       header = true;
       continue;
     }
@@ -72,14 +87,17 @@ std::vector<OperatorFrame> ReadOperatorCsv(const std::string& path) {
       v.push_back(x);
       p = *end == ',' ? end + 1 : end;
     }
-    if (static_cast<int>(v.size()) != kColumns)
+    const int columns = kColumns + (with_read ? 1 : 0);
+    if (static_cast<int>(v.size()) != columns)
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + std::to_string(v.size()) + " columns, expected " +
-                               std::to_string(kColumns));
+                               std::to_string(columns));
     OperatorFrame f;
     int k = 0;
+    const double read_s = with_read ? v[k++] : v[0];
     f.stamp_s = v[k++];
-    if (!frames.empty() && f.stamp_s < frames.back().stamp_s)
-      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": stamp goes backwards");
+    if (!rec.read_s.empty() && read_s < rec.read_s.back())
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + (with_read ? "read_s" : "stamp_s") + " goes backwards");
+    rec.read_s.push_back(read_s);
     for (int i = 0; i < kTrackedCount; ++i) {
       f.valid[i] = v[k++] != 0;
       const Vec3 t(v[k], v[k + 1], v[k + 2]);
@@ -98,17 +116,18 @@ std::vector<OperatorFrame> ReadOperatorCsv(const std::string& path) {
     frames.push_back(f);
   }
   if (frames.empty()) throw std::runtime_error(path + ": no operator frames");
-  return frames;
+  return rec;
 }
 
-ReplayOperator::ReplayOperator(std::vector<OperatorFrame> frames, std::string name)
-    : frames_(std::move(frames)), name_(std::move(name)) {}
+ReplayOperator::ReplayOperator(OperatorRecording recording, std::string name)
+    : recording_(std::move(recording)), name_(std::move(name)) {}
 
 DeviceStatus ReplayOperator::Read(double now_s, OperatorFrame& out) {
-  if (frames_.empty() || now_s < frames_.front().stamp_s) return DeviceStatus::kNoData;
-  if (cursor_ >= frames_.size() || frames_[cursor_].stamp_s > now_s) cursor_ = 0;  // time went back
-  while (cursor_ + 1 < frames_.size() && frames_[cursor_ + 1].stamp_s <= now_s) ++cursor_;
-  out = frames_[cursor_];
+  const std::vector<double>& t = recording_.read_s;
+  if (t.empty() || now_s < t.front()) return DeviceStatus::kNoData;
+  if (cursor_ >= t.size() || t[cursor_] > now_s) cursor_ = 0;  // time went back
+  while (cursor_ + 1 < t.size() && t[cursor_ + 1] <= now_s) ++cursor_;
+  out = recording_.frames[cursor_];
   return DeviceStatus::kOk;
 }
 

@@ -11,10 +11,22 @@
 
 namespace teletwin {
 
-// the CSV text of frames (header included)
-std::string OperatorFramesToCsv(const std::vector<OperatorFrame>& frames);
-// reads frames back; throws std::runtime_error naming the file, the line and the column
-std::vector<OperatorFrame> ReadOperatorCsv(const std::string& path);
+// recorded operator input: every frame the device handed out that differed from the one before,
+// with the time it was handed out (read_s) beside the device's own stamp
+struct OperatorRecording {
+  std::vector<double> read_s;
+  std::vector<OperatorFrame> frames;
+  size_t size() const { return frames.size(); }
+  bool empty() const { return frames.empty(); }
+};
+
+// the CSV text of a recording (header included; format v2: read_s, then the frame)
+std::string OperatorFramesToCsv(const OperatorRecording& recording);
+// reads a recording back (v2, or v1 without read_s: frames replayed at their stamps); throws
+// std::runtime_error naming the file, the line and the column
+OperatorRecording ReadOperatorCsv(const std::string& path);
+// true when every field of the two frames is equal
+bool SameFrame(const OperatorFrame& a, const OperatorFrame& b);
 
 // the feedback an operator end received, one row per delivery (docs/FORMATS.md, "feedback.csv")
 struct FeedbackRecord {
@@ -27,11 +39,12 @@ std::string FeedbackToCsv(const FeedbackRecord& record);
 // throws std::runtime_error naming the file, the line and the column
 FeedbackRecord ReadFeedbackCsv(const std::string& path);
 
-// Replays recorded frames: Read(t) gives the last frame stamped at or before t (sample and hold,
-// as a real device delivers its latest sample); before the first frame it reports kNoData.
+// Replays recorded frames: Read(t) gives the last frame handed out at or before t in the recorded
+// session (sample and hold, as a real device delivers its latest sample); before the first frame
+// it reports kNoData.
 class ReplayOperator : public OperatorDevice {
  public:
-  explicit ReplayOperator(std::vector<OperatorFrame> frames, std::string name = "replay");
+  explicit ReplayOperator(OperatorRecording recording, std::string name = "replay");
   std::string Name() const override { return name_; }
   DeviceStatus Read(double now_s, OperatorFrame& out) override;
   // with the session's recorded feedback: each delivery is compared with the recorded one at the
@@ -42,7 +55,7 @@ class ReplayOperator : public OperatorDevice {
   void ReportMetrics(std::map<std::string, double>& metrics) const override;
 
  private:
-  std::vector<OperatorFrame> frames_;
+  OperatorRecording recording_;
   std::string name_;
   size_t cursor_ = 0;
   FeedbackRecord expected_;
@@ -55,15 +68,20 @@ class ReplayOperator : public OperatorDevice {
 
 namespace teletwin {
 
-// Wraps an operator device and records every frame it hands out (one per distinct stamp), so a
-// trial's operator input can be written to operator.csv and replayed later.
+// Wraps an operator device and records every frame it hands out that differs from the last one
+// (a device may change a frame without changing its stamp, e.g. trackers and gloves sampled at
+// different rates), with the time it was handed out, so a trial's operator input can be written
+// to operator.csv and replayed later, read for read.
 class RecordingOperator : public OperatorDevice {
  public:
   explicit RecordingOperator(std::unique_ptr<OperatorDevice> inner) : inner_(std::move(inner)) {}
   std::string Name() const override { return inner_->Name(); }
   DeviceStatus Read(double now_s, OperatorFrame& out) override {
     const DeviceStatus s = inner_->Read(now_s, out);
-    if (s == DeviceStatus::kOk && (frames_.empty() || out.stamp_s > frames_.back().stamp_s)) frames_.push_back(out);
+    if (s == DeviceStatus::kOk && (frames_.empty() || !SameFrame(out, frames_.frames.back()))) {
+      frames_.read_s.push_back(now_s);
+      frames_.frames.push_back(out);
+    }
     return s;
   }
   // records the delivery (one row per distinct stamp), then passes it on
@@ -78,19 +96,20 @@ class RecordingOperator : public OperatorDevice {
     return inner_->Feedback(now_s, feedback);
   }
   void ReportMetrics(std::map<std::string, double>& metrics) const override { inner_->ReportMetrics(metrics); }
-  const std::vector<OperatorFrame>& Frames() const { return frames_; }
+  const OperatorRecording& Frames() const { return frames_; }
   const FeedbackRecord& FeedbackRecorded() const { return feedback_; }
   // sizes the recording for n frames and n deliveries of `channels` numbers up front, so
   // recording allocates nothing while running
   void Reserve(size_t n, size_t channels = 0) {
-    frames_.reserve(n);
+    frames_.read_s.reserve(n);
+    frames_.frames.reserve(n);
     feedback_.stamps_s.reserve(n);
     feedback_.values.reserve(n * channels);
   }
 
  private:
   std::unique_ptr<OperatorDevice> inner_;
-  std::vector<OperatorFrame> frames_;
+  OperatorRecording frames_;
   FeedbackRecord feedback_;
 };
 

@@ -1,9 +1,11 @@
 #include "scenario/scenario.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
 
+#include "robots/arm.h"
 #include "teletwin_version.h"
 
 namespace teletwin {
@@ -83,6 +85,9 @@ void ReadDefaults(ScenarioConfig& s, const std::string& robot) {
   const YAML::Node root = LoadYamlFile(path);
   YamlMap map(root, &src, "");
   ReadCommon(map, s);
+  // a known arm's controller cycle is its robot module's (the one source of its numbers)
+  const std::vector<std::string> arms = ArmIds();
+  if (std::find(arms.begin(), arms.end(), robot) != arms.end()) s.robot_cycle_s = ArmById(robot).spec.cycle_s;
   if (auto robots = map.Map("robots")) {
     // every robot's section is checked, not only the one in use
     for (const auto& kv : root["robots"]) {

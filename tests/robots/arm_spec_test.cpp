@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "robots/arm.h"
+#include "scenario/scenario.h"
 #include "twin/mujoco_model.h"
 #include "twin/robot_view.h"
 
@@ -50,10 +51,13 @@ TEST_P(ArmSpecTest, EqualsMjcf) {
   EXPECT_EQ(arm.kinematics->Dof(), 6);
 }
 
-TEST_P(ArmSpecTest, CycleEqualsDefaultsYaml) {
+TEST_P(ArmSpecTest, ScenarioRobotCycleIsTheArmsOwn) {
+  // the robot module is the one source of the cycle: config/defaults.yaml does not repeat it, and
+  // a scenario that names no robot_cycle_s runs at the arm's
   const YAML::Node defaults = YAML::LoadFile("config/defaults.yaml");
-  const double cycle_s = defaults["robots"][GetParam()]["robot_cycle_s"].as<double>();
-  EXPECT_NEAR(ArmById(GetParam()).spec.cycle_s, cycle_s, 1e-15);
+  EXPECT_FALSE(defaults["robots"][GetParam()]["robot_cycle_s"].IsDefined());
+  const ScenarioConfig s = LoadScenario("scenarios/smoke_" + std::string(GetParam()) + ".yaml");
+  EXPECT_EQ(s.robot_cycle_s, ArmById(GetParam()).spec.cycle_s);
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, ArmSpecTest, ::testing::Values("rv2a", "ur5", "kr6"),

@@ -94,8 +94,8 @@ plugins:
   // the recording reads back as the frames the plugin saw
   const auto frames = ReadOperatorCsv((dir / "run1" / "operator.csv").string());
   ASSERT_EQ(frames.size(), scripted.Operator()->Frames().size());
-  EXPECT_EQ(frames[300].Point(Tracked::kRightHand).translation().x(),
-            scripted.Operator()->Frames()[300].Point(Tracked::kRightHand).translation().x());
+  EXPECT_EQ(frames.frames[300].Point(Tracked::kRightHand).translation().x(),
+            scripted.Operator()->Frames().frames[300].Point(Tracked::kRightHand).translation().x());
 
   std::ofstream(dir / "replay.yaml") << "robot: testarm\nduration_s: 3\nexpect_termination: duration\n"
                                         "operator: {model: replay, file: " << (dir / "run1" / "operator.csv").string()

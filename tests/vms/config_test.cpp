@@ -52,13 +52,10 @@ TEST(Seed000Yaml, MatchesTheInClassDefaults) {
   EXPECT_EQ(std::stod(kv.at("selection_region_m")), c.selection_region_m);
   EXPECT_EQ(std::stod(kv.at("sphere_radius_m")), c.sphere_radius_m);
   EXPECT_EQ(std::stod(kv.at("table_to_si_scale")), c.table_to_si_scale);
-  EXPECT_EQ(std::stod(kv.at("cycle_s")), c.cycle_s);
   EXPECT_EQ(List(kv.at("inertia_table")), c.inertia_table);
   EXPECT_EQ(List(kv.at("damping_table")), c.damping_table);
-  EXPECT_EQ(List(kv.at("lower_deg")), c.lower_deg);
-  EXPECT_EQ(List(kv.at("upper_deg")), c.upper_deg);
-  EXPECT_EQ(List(kv.at("max_speed_deg_s")), c.max_speed_deg_s);
-  EXPECT_EQ(List(kv.at("max_accel_deg_s2")), c.max_accel_deg_s2);
+  // the RV-2A's own numbers are its robot module's, not repeated here
+  for (const char* k : {"lower_deg", "upper_deg", "max_speed_deg_s", "max_accel_deg_s2", "cycle_s"}) EXPECT_EQ(kv.count(k), 0u) << k;
   EXPECT_EQ(kv.at("fixture"), "off");
   EXPECT_EQ(c.fixture, FixtureMode::kOff);
   const GestureConfig g;

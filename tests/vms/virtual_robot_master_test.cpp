@@ -25,10 +25,10 @@ VmsConfig ChainConfig(int n) {
   const std::vector<double> I = {15, 10, 5}, b = {100, 100, 100};
   c.inertia_table.assign(I.begin(), I.begin() + n);
   c.damping_table.assign(b.begin(), b.begin() + n);
-  c.lower_deg.assign(n, -170);
-  c.upper_deg.assign(n, 170);
-  c.max_speed_deg_s.assign(n, 150);
-  c.max_accel_deg_s2.assign(n, 600);
+  c.limits.lower_rad = VecX::Constant(n, DegToRad(-170));
+  c.limits.upper_rad = VecX::Constant(n, DegToRad(170));
+  c.limits.max_speed_rad_s = VecX::Constant(n, DegToRad(150));
+  c.limits.max_accel_rad_s2 = VecX::Constant(n, DegToRad(600));
   return c;
 }
 

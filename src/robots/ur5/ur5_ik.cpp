@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "seeds/seed003/pure/rotations.h"
 
 namespace teletwin::vr {
 namespace {

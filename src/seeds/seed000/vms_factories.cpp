@@ -55,6 +55,7 @@ std::unique_ptr<Plugin> MakeVms(const PluginSpec& spec, TrialContext& ctx) {
   c.glove_rate_hz = sp.glove_rate_hz;
   c.period_s = ctx.scenario.robot_cycle_s;
   c.vms.cycle_s = c.period_s;
+  c.vms.limits = ctx.robot.limits;  // the virtual robot moves within the robot's own limits
   fixture = c.vms.fixture == vms::FixtureMode::kSphere ? "sphere" : c.vms.fixture == vms::FixtureMode::kTunnel ? "tunnel" : "off";
   p.Choice("fixture", fixture, {"off", "sphere", "tunnel"});
   c.vms.fixture = FixtureFrom(fixture);
@@ -169,11 +170,6 @@ Seed000Params LoadSeed000Config(const std::string& path) {
   p.Numbers("inertia_table", c.inertia_table, 0, 1e-12, 1e12);
   p.Numbers("damping_table", c.damping_table, 0, 0, 1e12);
   p.Number("table_to_si_scale", c.table_to_si_scale, 1e-12, 1e12);
-  p.Numbers("lower_deg", c.lower_deg, 0, -3600, 3600);
-  p.Numbers("upper_deg", c.upper_deg, 0, -3600, 3600);
-  p.Numbers("max_speed_deg_s", c.max_speed_deg_s, 0, 1e-9, 1e6);
-  p.Numbers("max_accel_deg_s2", c.max_accel_deg_s2, 0, 1e-9, 1e8);
-  p.Number("cycle_s", c.cycle_s, 1e-6, 10);
   std::string fixture = "off";
   p.Choice("fixture", fixture, {"off", "sphere", "tunnel"});
   c.fixture = FixtureFrom(fixture);

@@ -24,15 +24,15 @@ VecX ToVec(const std::vector<double>& v, double scale) {
 
 JointDynamicsParams MakeJointDynamicsParams(const VmsConfig& c) {
   const size_t n = c.inertia_table.size();
-  const std::pair<const char*, const std::vector<double>*> tables[] = {
-      {"damping_table", &c.damping_table}, {"lower_deg", &c.lower_deg},
-      {"upper_deg", &c.upper_deg},         {"max_speed_deg_s", &c.max_speed_deg_s},
-      {"max_accel_deg_s2", &c.max_accel_deg_s2}};
-  for (const auto& [name, table] : tables) {
-    if (table->size() != n)
-      throw std::invalid_argument(std::string("VmsConfig.") + name + " has " +
-                                  std::to_string(table->size()) + " entries, inertia_table has " +
-                                  std::to_string(n));
+  const std::pair<const char*, size_t> sizes[] = {{"damping_table", c.damping_table.size()},
+                                                   {"limits.lower_rad", static_cast<size_t>(c.limits.lower_rad.size())},
+                                                   {"limits.upper_rad", static_cast<size_t>(c.limits.upper_rad.size())},
+                                                   {"limits.max_speed_rad_s", static_cast<size_t>(c.limits.max_speed_rad_s.size())},
+                                                   {"limits.max_accel_rad_s2", static_cast<size_t>(c.limits.max_accel_rad_s2.size())}};
+  for (const auto& [name, size] : sizes) {
+    if (size != n)
+      throw std::invalid_argument(std::string("VmsConfig.") + name + " has " + std::to_string(size) +
+                                  " entries, inertia_table has " + std::to_string(n));
   }
   CheckPositive("table_to_si_scale", c.table_to_si_scale);
   CheckPositive("cycle_s", c.cycle_s);
@@ -40,10 +40,7 @@ JointDynamicsParams MakeJointDynamicsParams(const VmsConfig& c) {
   // decision D5 (docs/SEED000.md): one common factor keeps each joint's I_i / b_i time constant
   p.inertia = ToVec(c.inertia_table, c.table_to_si_scale);
   p.damping = ToVec(c.damping_table, c.table_to_si_scale);
-  p.limits.lower_rad = ToVec(c.lower_deg, kDegToRad);
-  p.limits.upper_rad = ToVec(c.upper_deg, kDegToRad);
-  p.limits.max_speed_rad_s = ToVec(c.max_speed_deg_s, kDegToRad);
-  p.limits.max_accel_rad_s2 = ToVec(c.max_accel_deg_s2, kDegToRad);
+  p.limits = c.limits;
   p.period_s = c.cycle_s;
   return p;
 }

@@ -1,11 +1,13 @@
 #pragma once
 // Parameters of the seed 000 Virtual Manipulation System (VMS). The in-class defaults are the
-// seed's tables; config/seed000.yaml holds the same values with their sources. Degrees appear
-// only here (the seed's units); MakeJointDynamicsParams converts to SI once.
+// seed's tables; config/seed000.yaml holds the same values with their sources (the RV-2A's own
+// numbers, Table 3.4, are its robot module's: robots/rv2a). MakeJointDynamicsParams converts the
+// printed tables to SI once.
 
 #include <array>
 #include <vector>
 
+#include "robots/rv2a/rv2a.h"
 #include "seeds/seed000/pure/joint_dynamics.h"
 
 namespace teletwin::vms {
@@ -35,15 +37,12 @@ struct VmsConfig {
   // factor from the printed numbers to SI eq. 2.5 constants: I_i [N m s^2/rad] = scale * table,
   // b_i [N m s/rad] = scale * table (docs/SEED000.md, decision D5)
   double table_to_si_scale = 0.01;
-  // Table 3.4: joint ranges, deg (J2 convention of seed 000: -45..+135)
-  std::vector<double> lower_deg = {-160, -45, 50, -160, -120, -200};
-  std::vector<double> upper_deg = {160, 135, 170, 160, 120, 200};
-  // Table 3.4: maximum joint speeds, deg/s
-  std::vector<double> max_speed_deg_s = {150, 150, 180, 240, 180, 330};
-  // not in the seed: acceleration limits, deg/s^2 (full speed reached in 0.25 s; an assumption)
-  std::vector<double> max_accel_deg_s2 = {600, 600, 720, 960, 720, 1320};
-  // section 3.4: robot motion control cycle, s
-  double cycle_s = 0.0071;
+  // the virtual robot's joint ranges, speed and acceleration limits: the robot's own (seed 000
+  // Table 3.4 for the RV-2A), from its robot module, the one source of the arm's numbers; a
+  // trial sets them from the robot end's RobotInfo
+  JointLimits limits = Rv2aSpec().limits;
+  // the robot motion control cycle, s (section 3.3: about 7.1 ms); a trial sets the robot's
+  double cycle_s = Rv2aSpec().cycle_s;
   // section 2.3 / cases 1-1..2-2: virtual fixture on or off
   FixtureMode fixture = FixtureMode::kOff;
 };

@@ -45,12 +45,6 @@ Quat CanonicalQuat(Quat q) {
 
 }  // namespace
 
-double WrapAngle(double angle_rad) {
-  double a = std::remainder(angle_rad, 2.0 * kPi);  // in [-pi, pi]
-  if (a <= -kPi) a += 2.0 * kPi;
-  return a;
-}
-
 Mat3 RotationVectorToMatrix(const Vec3& rc_rad) {
   // seed 003 eq. 3 corrected. With k = rc / theta the printed rij should read
   //   R = cos(theta) I + (1 - cos(theta)) k k^T + sin(theta) [k]x .

@@ -13,8 +13,8 @@
 
 namespace teletwin::vr {
 
-// wraps an angle to (-pi, pi] [rad]
-double WrapAngle(double angle_rad);
+// wraps an angle to (-pi, pi] [rad] (core/types.h)
+using teletwin::WrapAngle;
 
 // seed 003 eqs. 2, 3: rotation vector rc (3, rad, axis * angle) to rotation matrix (Rodrigues)
 Mat3 RotationVectorToMatrix(const Vec3& rc_rad);
