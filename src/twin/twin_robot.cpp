@@ -1,5 +1,6 @@
 #include "twin/twin_robot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -20,6 +21,12 @@ TwinRobot::TwinRobot(const mjModel* m, mjData* d, EventLog* events, TwinRobotCon
   view_.ReadJoints(d_, q_, qd_);
   limiter_.Reset(q_);
   v_ff_ = VecX::Zero(view_.Dof());
+  // a known arm's closed-form IK (the MJCF is held to the robot module by tests/robots)
+  const std::vector<std::string> ids = ArmIds();
+  if (std::find(ids.begin(), ids.end(), view_.Info().id) != ids.end()) {
+    const Arm& arm = ArmById(view_.Info().id);
+    if (arm.kinematics->Dof() == view_.Dof()) closed_form_ = arm.kinematics.get();
+  }
 }
 
 PortStatus TwinRobot::Send(double now_s, const RobotCommand& command) {
@@ -77,6 +84,7 @@ PortStatus TwinRobot::SendJointTarget(double now_s, const VecX& q_target_rad, bo
 }
 
 std::optional<VecX> TwinRobot::SolveIk(const Pose& X_BaseFlange, const VecX& q_seed) {
+  if (closed_form_) return closed_form_->Nearest(X_BaseFlange, q_seed);
   // damped least squares on a scratch copy of the state; the base pose is taken from d_
   mjData* s = ik_data_.get();
   mj_copyData(s, m_, d_);

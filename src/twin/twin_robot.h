@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "core/joint_motion_limiter.h"
+#include "robots/arm.h"
 #include "robots/robot_port.h"
 #include "twin/plugin.h"
 #include "twin/robot_view.h"
@@ -56,8 +57,12 @@ class TwinRobot : public RobotPort, public Plugin {
   // largest measured |qd_i| / limit_i seen so far
   double MaxSpeedRatio() const { return max_speed_ratio_; }
   bool Stopped() const { return stopped_; }
-  // solves the IK for a flange pose near q_seed; nullopt when it does not converge in range
+  // solves the IK for a flange pose near q_seed: the arm's closed form (robots/<id>) when its
+  // robot module has one, the nearest in-range branch; otherwise damped least squares on the
+  // model. nullopt when no solution lies in range
   std::optional<VecX> SolveIk(const Pose& X_BaseFlange, const VecX& q_seed);
+  // whether SolveIk uses a closed form
+  bool HasClosedFormIk() const { return closed_form_ != nullptr; }
 
  private:
   PortStatus Refuse(double now_s, PortStatus why, const std::string& detail);
@@ -82,6 +87,7 @@ class TwinRobot : public RobotPort, public Plugin {
   VecX v_ff_;                // scratch: stream feed-forward velocity (n)
   JointState state_;         // the last Read
   std::unique_ptr<mjData, void (*)(mjData*)> ik_data_;  // scratch data for the IK
+  const ArmKinematics* closed_form_ = nullptr;           // the robot module's, if any
 };
 
 }  // namespace teletwin

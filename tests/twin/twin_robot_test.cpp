@@ -138,5 +138,50 @@ TEST_F(TwinRobotTest, ActivationGivesTheStateAtTheStartAcrossTheLink) {
   EXPECT_EQ(s.stamp_s, d_->time);
 }
 
+TEST(TwinRobotArms, KnownArmsSolveCartesianCommandsInClosedForm) {
+  // the robot modules' closed form, checked against MuJoCo's own flange site: 100 seeded poses
+  // per arm reached from a seed 0.2 rad away, FK error at rounding level (DLS stops at 1e-5 m)
+  for (const char* id : {"rv2a", "ur5", "kr6"}) {
+    SCOPED_TRACE(id);
+    ModelPtr m = LoadModel(std::string("models/scenes/") + id + "_scene.xml");
+    DataPtr d = MakeData(m.get());
+    mj_forward(m.get(), d.get());
+    TwinRobot robot(m.get(), d.get(), nullptr);
+    ASSERT_TRUE(robot.HasClosedFormIk());
+    const RobotView& view = robot.View();
+    const JointLimits& lim = view.Info().limits;
+    Rng rng(17, std::string("closed_form/") + id);
+    DataPtr s = MakeData(m.get());
+    double worst = 0;
+    int solved = 0, same_branch = 0;
+    for (int k = 0; k < 100; ++k) {
+      VecX q(view.Dof()), seed(view.Dof());
+      for (int i = 0; i < q.size(); ++i) {
+        // away from the range ends so the seed stays in range
+        q[i] = rng.Uniform(std::max(lim.lower_rad[i], -3.0) + 0.3, std::min(lim.upper_rad[i], 3.0) - 0.3);
+        seed[i] = q[i] + rng.Uniform(-0.2, 0.2);
+      }
+      view.WriteJoints(s.get(), q);
+      mj_kinematics(m.get(), s.get());
+      const Pose X = view.FlangeInBase(s.get());
+      const auto sol = robot.SolveIk(X, seed);
+      if (!sol) continue;
+      ++solved;
+      view.WriteJoints(s.get(), *sol);
+      mj_kinematics(m.get(), s.get());
+      worst = std::max(worst, (view.FlangeInBase(s.get()).translation() - X.translation()).norm());
+      // the nearest in-range solution: no farther from the seed than q itself (usually q; near a
+      // singularity another branch can lie closer)
+      EXPECT_LE((*sol - seed).norm(), (q - seed).norm() + 1e-9) << "k " << k;
+      same_branch += (*sol - q).cwiseAbs().maxCoeff() < 1e-6;
+    }
+    EXPECT_EQ(solved, 100);
+    EXPECT_GE(same_branch, 95);
+    EXPECT_LT(worst, 1e-9);
+    std::printf("%s: 100 closed-form solves, worst flange error %.2e m, %d on the seed's own branch\n", id, worst,
+                same_branch);
+  }
+}
+
 }  // namespace
 }  // namespace teletwin

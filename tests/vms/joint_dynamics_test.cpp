@@ -194,9 +194,12 @@ TEST(JointLimits, HeldJointBrakesAtTheAccelerationLimitThenStaysStill) {
   VecXb held = VecXb::Constant(6, false);
   held[1] = true;
   const VecX tau = VecX::Constant(6, 0.2);  // slow enough that no joint reaches a range limit
-  // 100 deg/s at 600 deg/s^2 needs ceil(100 / (600 * 0.0071)) = 24 cycles
-  const int expected = static_cast<int>(std::ceil(100.0 / (600.0 * params.period_s)));
-  EXPECT_EQ(expected, 24);
+  // 100 deg/s at J2's 750 deg/s^2 (the RV-2A module's estimate) needs
+  // ceil(100 / (750 * 0.0071)) = 19 cycles
+  const double accel_deg_s2 = RadToDeg(params.limits.max_accel_rad_s2[1]);
+  EXPECT_NEAR(accel_deg_s2, 750.0, 1e-9);
+  const int expected = static_cast<int>(std::ceil(100.0 / (accel_deg_s2 * params.period_s)));
+  EXPECT_EQ(expected, 19);
   int k = 0;
   while (dyn.Velocity()[1] != 0.0 && k < 100) {
     dyn.Step(tau, held);

@@ -394,5 +394,60 @@ TEST(VmsPlugin, TheMasterIsReseededOnTheFedBackThetaWhenTheRobotDoesNotFollow) {
   }
 }
 
+// a hand that grasps the tip, yanks it 0.6 m sideways in 0.2 s and is then lost by the tracker
+class YankingHand : public OperatorDevice {
+ public:
+  explicit YankingHand(Vec3 p_Tracker_tip) : tip_(p_Tracker_tip) {}
+  std::string Name() const override { return "yanking"; }
+  DeviceStatus Read(double t, OperatorFrame& out) override {
+    out = OperatorFrame();
+    out.stamp_s = t;
+    out.X_Tracker_point[static_cast<int>(Tracked::kRightHand)].translation() = tip_ + Vec3(0, std::min(t, 0.2) * 3.0, 0);
+    out.valid[static_cast<int>(Tracked::kRightHand)] = t < 1.0;
+    out.glove_right.fill(0.9);
+    return DeviceStatus::kOk;
+  }
+
+ private:
+  Vec3 tip_;
+};
+
+TEST(VmsPlugin, EveryMasterEventKindReachesTheTrialEvents) {
+  ModelPtr model = LoadModel(kPositioningScene);
+  DataPtr d = MakeData(model.get());
+  mj_forward(model.get(), d.get());
+  RobotView view(model.get());
+  VecX q0, qd0;
+  view.ReadJoints(d.get(), q0, qd0);
+  vms::VmsPluginConfig c;
+  c.vms.limits = view.Info().limits;
+  vms::VirtualRobotKinematics k(model.get());
+  const Vec3 tip_tracker = c.p_Tracker_hand_init_m[1] + (k.TcpWorld() - c.p_World_hand_init_m[1]) / c.hand_scale;
+  YankingHand hand(tip_tracker);
+  StuckRobot port(model.get(), q0);
+  EventLog events;
+  vms::VmsPlugin plugin("vms", c, model.get(), &port, &hand, q0);
+  TickContext ctx{model.get(), d.get(), 0, 0, c.period_s, &events};
+  plugin.Start(ctx);
+  for (int i = 0; i < Cycles(1.5); ++i) {
+    ctx.time_s = i * c.period_s;
+    port.Read(ctx.time_s);
+    plugin.Update(ctx);
+  }
+  std::map<std::string, double> metrics;
+  plugin.ReportMetrics(metrics);
+  // the yank saturates the virtual robot's joint speeds (Table 3.4) and accelerations; the lost
+  // tracker ends the grasp: each is an event, and the metric counts the same events
+  EXPECT_GE(events.Count("vms_joint_speed_limit") + events.Count("vms_joint_accel_limit"), 1u);
+  EXPECT_EQ(metrics.at("vms.joint_speed_limits"), static_cast<double>(events.Count("vms_joint_speed_limit")));
+  EXPECT_EQ(metrics.at("vms.joint_accel_limits"), static_cast<double>(events.Count("vms_joint_accel_limit")));
+  EXPECT_EQ(events.Count("vms_tracking_lost"), 1u);
+  EXPECT_EQ(metrics.at("vms.tracking_lost"), 1.0);
+  bool named = false;
+  for (const Event& e : events.Events())
+    if (e.kind == "vms_joint_speed_limit" || e.kind == "vms_joint_accel_limit") named = named || e.detail.find("joint J") != std::string::npos;
+  EXPECT_TRUE(named);  // the event names the joint
+}
+
 }  // namespace
 }  // namespace teletwin::test

@@ -51,6 +51,7 @@ VmsPlugin::VmsPlugin(std::string name, VmsPluginConfig config, const mjModel* m,
 void VmsPlugin::Start(TickContext& ctx) {
   d_ = ctx.d;
   arm_qpos_adr_ = RobotView(ctx.m).QposAdr();
+  joint_names_ = port_->Info().joint_names;
   nq_ = ctx.m->nq;
   X_World_view_ = CameraPose(config_.viewpoint.X_World_Gaze, config_.viewpoint.initial);
   FillScene(ctx.time_s);
@@ -126,17 +127,39 @@ PluginStatus VmsPlugin::Update(TickContext& ctx) {
   input_.geometry = kin_.Geometry();
   input_.X_World_link = kin_.LinkPoses();
   const MasterOutput& out = master_.Update(input_, kin_.JacobianFn());
+  // every master event is a trial event (a clamp of the virtual robot is one: the operator feels
+  // the robot stop there), counted per kind for the metrics
   for (const VmsEvent& e : out.events) {
-    if (!ctx.events) break;
-    if (e.type == VmsEventType::kActionStart) {
-      if (e.action == HandAction::kGrasp && e.hand >= 0) ++state_.grasps[e.hand];
-      ctx.events->Add(now, "vms_action_start", name_, std::string(kHandName[e.hand]) + " " + ActionName(e.action));
-    } else if (e.type == VmsEventType::kActionEnd) {
-      ctx.events->Add(now, "vms_action_end", name_, std::string(kHandName[e.hand]) + " " + ActionName(e.action));
-    } else if (e.type == VmsEventType::kActionRejected) {
-      ctx.events->Add(now, "vms_action_rejected", name_, kHandName[e.hand]);
-    } else if (e.type == VmsEventType::kInvalidInput) {
-      ctx.events->Add(now, "vms_invalid_input", name_, "joint " + std::to_string(e.joint));
+    ++state_.event_counts[static_cast<int>(e.type)];
+    if (e.type == VmsEventType::kActionStart && e.action == HandAction::kGrasp && e.hand >= 0) ++state_.grasps[e.hand];
+    if (!ctx.events) continue;
+    const std::string hand = e.hand >= 0 ? kHandName[e.hand] : "";
+    const std::string joint = e.joint >= 0 && e.joint < static_cast<int>(joint_names_.size()) ? joint_names_[e.joint] : "";
+    switch (e.type) {
+      case VmsEventType::kActionStart:
+        ctx.events->Add(now, "vms_action_start", name_, hand + " " + ActionName(e.action));
+        break;
+      case VmsEventType::kActionEnd:
+        ctx.events->Add(now, "vms_action_end", name_, hand + " " + ActionName(e.action));
+        break;
+      case VmsEventType::kActionRejected:
+        ctx.events->Add(now, "vms_action_rejected", name_, hand + ": the gesture began outside the selection region");
+        break;
+      case VmsEventType::kTrackingLost:
+        ctx.events->Add(now, "vms_tracking_lost", name_, hand + " hand not tracked: its action ends");
+        break;
+      case VmsEventType::kJointRangeLimit:
+        ctx.events->Add(now, "vms_joint_range_limit", name_, "joint " + joint + " of the virtual robot at its range limit");
+        break;
+      case VmsEventType::kJointSpeedLimit:
+        ctx.events->Add(now, "vms_joint_speed_limit", name_, "joint " + joint + " of the virtual robot speed-limited");
+        break;
+      case VmsEventType::kJointAccelLimit:
+        ctx.events->Add(now, "vms_joint_accel_limit", name_, "joint " + joint + " of the virtual robot acceleration-limited");
+        break;
+      case VmsEventType::kInvalidInput:
+        ctx.events->Add(now, "vms_invalid_input", name_, (joint.empty() ? hand + " hand" : "joint " + joint) + ": invalid input");
+        break;
     }
   }
   // 4. theta_d to the robot, into the follow-check history
@@ -154,12 +177,20 @@ PluginStatus VmsPlugin::Update(TickContext& ctx) {
   return PluginStatus::kContinue;
 }
 
+static_assert(static_cast<int>(VmsEventType::kInvalidInput) == 7, "event_counts has one slot per VmsEventType");
+
 void VmsPlugin::ReportMetrics(std::map<std::string, double>& metrics) const {
   metrics[name_ + ".cycles"] = static_cast<double>(state_.cycles);
   metrics[name_ + ".resyncs"] = static_cast<double>(state_.resyncs);
   metrics[name_ + ".sends_refused"] = static_cast<double>(state_.sends_refused);
   metrics[name_ + ".grasps_right"] = static_cast<double>(state_.grasps[1]);
   metrics[name_ + ".grasps_left"] = static_cast<double>(state_.grasps[0]);
+  const auto count = [&](VmsEventType t) { return static_cast<double>(state_.event_counts[static_cast<int>(t)]); };
+  metrics[name_ + ".tracking_lost"] = count(VmsEventType::kTrackingLost);
+  metrics[name_ + ".joint_range_limits"] = count(VmsEventType::kJointRangeLimit);
+  metrics[name_ + ".joint_speed_limits"] = count(VmsEventType::kJointSpeedLimit);
+  metrics[name_ + ".joint_accel_limits"] = count(VmsEventType::kJointAccelLimit);
+  metrics[name_ + ".actions_rejected"] = count(VmsEventType::kActionRejected);
 }
 
 }  // namespace teletwin::vms

@@ -53,6 +53,7 @@ struct VmsPluginState {
   bool measured_valid = false;
   int64_t cycles = 0, resyncs = 0, sends_refused = 0, operator_no_data = 0;
   std::array<int64_t, 2> grasps{};  // grasp actions started per hand
+  std::array<int64_t, 8> event_counts{};  // master events per VmsEventType
 };
 
 class VmsPlugin : public Plugin, public OverlaySource, public ViewpointSource, public FeedbackSource {
@@ -107,7 +108,8 @@ class VmsPlugin : public Plugin, public OverlaySource, public ViewpointSource, p
   VmsPluginState state_;
   Vec3 last_tcp_ = Vec3::Zero();
   const mjData* d_ = nullptr;     // the trial's data (ghost qpos is its qpos with the arm at theta_d)
-  std::vector<int> arm_qpos_adr_;  // qpos address of each arm joint (n)
+  std::vector<int> arm_qpos_adr_;
+  std::vector<std::string> joint_names_;  // the robot's, for events  // qpos address of each arm joint (n)
   int nq_ = 0;
   HeadViewpoint head_;
   bool head_referenced_ = false;
