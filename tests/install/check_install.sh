@@ -13,6 +13,7 @@ model=$(ls "$work"/prefix/share/teletwin/models/robots/*.xml | head -n 1)
 out=$("$work/consumer/consumer" "$model")
 echo "$out"
 echo "$out" | grep -q "joints"
+echo "$out" | grep -q "robot drivers"
 # the installed CLI finds its installed data
 "$work/prefix/bin/teletwin" list | grep -q "robots:"
 echo "install ok"
