@@ -35,7 +35,7 @@ movel:                             # sec. II.B: every target is sent "with movel
 robot:
   model: ur5                       # sec. II.A; the UR5's numbers (DH, joint ranges and speeds) are its robot
                                    # module's (src/robots/ur5), the controller emulation's tool angular limits
-                                   # (1 rad/s, 4 rad/s^2, not in the seed: chosen) are the UR emulation's defaults
+                                   # (57.3 deg/s, 229.2 deg/s^2: about 1 rad/s and 4 rad/s^2, not in the seed: chosen) are the UR emulation's (src/modules/robots.cpp)
   pose_format: rotation_vector     # sec. II.B: p_g = (x, y, z, rcx, rcy, rcz), eqs. 2, 3, 8
   command: movel                   # sec. II.B: "send the desired position to robot controller with movel command by URScript"
   control_period_ms: 8             # not in the seed: UR CB3 controller, 125 Hz

@@ -14,14 +14,22 @@ TrialResult RunTask(const std::string& file, const std::vector<std::string>& set
   return trial.Run();
 }
 
-TEST(VrVariants, DelayedLinkStillSucceedsButTakesLonger) {
-  const TrialResult near = RunTask("scenarios/vr_pick_place_a.yaml", {});
-  const TrialResult remote = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05"});
-  ASSERT_TRUE(near.success) << near.failure;
-  ASSERT_TRUE(remote.success) << remote.failure;
-  // the operator sees the robot 50 ms late and waits for it to settle at subgoals
-  EXPECT_GT(remote.metrics.at("task.task_time_s"), near.metrics.at("task.task_time_s") + 1.0);
-  EXPECT_EQ(remote.metrics.at("robot.safety_stops"), 0);
+TEST(VrVariants, DelayedLinkStillSucceedsAndTheFlangeLagsTheHand) {
+  // 50 ms each way: the movel targets reach the UR controller 50 ms late and the flange is seen
+  // (through the link) 50 ms later still, so the tracking error (mapped hand against the reported
+  // flange) grows for every subject. The task time does not grow systematically: the operator
+  // model watches the seed's cameras, which the link does not delay (the seed gives no camera
+  // latency), and waits for the gripper to settle either way (docs/SEED003.md).
+  for (int subject = 0; subject < 4; ++subject) {
+    SCOPED_TRACE("subject " + std::to_string(subject));
+    const std::string s = "operator.subject=" + std::to_string(subject);
+    const TrialResult near = RunTask("scenarios/vr_pick_place_a.yaml", {s});
+    const TrialResult remote = RunTask("scenarios/vr_pick_place_a.yaml", {s, "link.delay_s=0.05"});
+    ASSERT_TRUE(near.success) << near.failure;
+    ASSERT_TRUE(remote.success) << remote.failure;
+    EXPECT_GT(remote.metrics.at("teleop.tracking_rms_m"), near.metrics.at("teleop.tracking_rms_m") + 0.005);
+    EXPECT_EQ(remote.metrics.at("robot.safety_stops"), 0);
+  }
 }
 
 TEST(VrVariants, JitterOnTheLinkBreaksTheMovelStream) {
