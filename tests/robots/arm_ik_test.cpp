@@ -24,6 +24,10 @@ constexpr uint64_t kSeed = 20240611;     // fixed: the figures in docs/ROBOTS.md
 constexpr double kPoseTol_m = 1e-9;
 constexpr double kPoseTol_rot = 1e-9;    // Frobenius norm of R_ik - R
 constexpr double kSameQTol_rad = 1e-7;   // the original configuration, modulo 2 pi
+// at an exactly singular wrist (joint 5 = 0) the representative is as exact as a generic
+// solution: the residual sin of the wrist bend is rounding (~1e-16), so is the pose error
+constexpr double kSingularPoseTol_m = 1e-12;
+constexpr double kSingularPoseTol_rot = 1e-12;
 // configurations this close to a singularity (|sin| of the wrist bend or of the elbow angle
 // from stretched, or m of the wrist centre from the joint 1 axis in the arm's plane) are skipped: there the joint
 // angles are ill-conditioned (error ~ 1e-16 / distance) or form a continuum
@@ -200,6 +204,10 @@ TEST_P(ArmIkTest, WristSingularPosesKeepTheSeed) {
       worst_R = std::max(worst_R, RotError(X_s.linear(), X.linear()));
       any_flag = any_flag || s.singular.wrist;
     }
+    // the UR5's singular self-motion turns joints 2, 3, 4 and 6 (all parallel at wrist_2 = 0)
+    // and moves the wrist point by d5: with wrist_3 from Solve's hint 0 the planar arm may be out
+    // of reach, so its singular representative exists for the seed's hint (as Nearest uses)
+    if (GetParam() == "ur5") any_flag = vr::UrInverseKinematicsAll(X, q[5]).singular.wrist;
     flagged += any_flag;
     most = std::max(most, static_cast<int>(sols.size()));
     const std::optional<VecX> nearest = kin.Nearest(X, q);
@@ -210,25 +218,13 @@ TEST_P(ArmIkTest, WristSingularPosesKeepTheSeed) {
     worst_q = std::max(worst_q, (*nearest - q).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst_q, kSameQTol_rad);
-  if (GetParam() == "ur5") {
-    // KNOWN LIMITATION of vr::UrInverseKinematicsAll (robots/ur5/ur5_ik.cpp, not changed here): it
-    // takes sin(theta5) from acos(c5), which cannot resolve below ~1.5e-8 (acos(1 - 1 ulp)), so
-    // its 1e-9 singular test passes only when c5 rounds to exactly +-1; otherwise theta6 comes
-    // from rounding noise: the seed's branch pair is then either dropped by its 1e-6 branch
-    // check or kept with an error up to that check, and the W+/W- pair is not merged. When that
-    // is fixed, these expectations must become the spherical arms' ones.
-    constexpr double kVrBranchCheckTol = 1e-6;  // ur5_ik.cpp kBranchCheckTol
-    EXPECT_LT(worst_p, kVrBranchCheckTol);
-    EXPECT_LT(worst_R, kVrBranchCheckTol);
-    EXPECT_GT(lost, 0);
-  } else {
-    EXPECT_LT(worst_p, kPoseTol_m);
-    EXPECT_LT(worst_R, kPoseTol_rot);
-    EXPECT_EQ(lost, 0);
-    EXPECT_EQ(flagged, kDraws);
-    // at most 7: only the seed's own arm branch is singular, its W- merges into W+
-    EXPECT_LE(most, 7);
-  }
+  EXPECT_LT(worst_p, kSingularPoseTol_m);
+  EXPECT_LT(worst_R, kSingularPoseTol_rot);
+  EXPECT_EQ(lost, 0);
+  EXPECT_EQ(flagged, kDraws);
+  // at most 7: only the seed's own arm branch is singular, its W- merges into W+ (the UR5's
+  // wrist condition depends on the shoulder branch only: at most 6)
+  EXPECT_LE(most, 7);
   std::printf("[ %s ] %d wrist-singular draws: worst |dp| %.2e m, worst |dR| %.2e, Nearest(seed) |dq| %.2e rad, "
               "flagged %d, at most %d solutions, seed's branch lost %d\n",
               GetParam().c_str(), kDraws, worst_p, worst_R, worst_q, flagged, most, lost);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/random.h"
@@ -124,6 +126,62 @@ TEST(Ur5Ik, WristSingularityTakesTheta6FromSeed) {
     EXPECT_NEAR(WrapAngle(r.q_rad.segment<3>(1).sum() + r.q_rad[5] - q.segment<3>(1).sum() - q[5]),
                 0.0, 1e-9);
   }
+}
+
+TEST(Ur5Ik, NearSingularWristKeepsEveryBranchExact) {
+  // theta5 from exactly 0 up to 1e-5 rad (and the same about pi): sin theta5 must be resolved
+  // from the flange axes, not from acos(cos theta5) (which cannot see |sin| below ~1.5e-8), so
+  // every branch reproduces the pose and Nearest returns the seed. Below kWristSingularSin the
+  // pose is singular: theta6 keeps the hint (here the seed's), W- merges into W+.
+  // a closed form reproduces the pose to a few 1e-16 m; 1e-12 leaves room for 6 products
+  constexpr double kExactTol = 1e-12;  // [m] and Frobenius norm of the rotation error
+  // seed recovery: shoulder_pan and wrist_2 are well conditioned, and so is every joint at a
+  // singular wrist (theta6 = the seed's); near it, joints 2, 3, 4 and 6 turn about nearly
+  // parallel axes and their error is rounding (~1e-16) amplified by 1 / |sin theta5|
+  constexpr double kSeedTol_rad = 1e-9;
+  constexpr double kNearSingularGain = 1e-13;  // |dq| * |sin theta5| bound for joints 2, 3, 4, 6
+  Rng rng(3, "ik_near_singular_wrist");
+  double worst_p = 0, worst_R = 0, worst_q = 0, worst_gain = 0;
+  int cases = 0;
+  for (int n = 0; n < 100; ++n) {
+    Joint6 q = RandomQ(rng, kPi);
+    for (double base : {0.0, kPi}) {
+      for (double t5 : {0.0, 1e-15, -1e-15, 1e-12, -1e-12, 1e-10, -1e-10, 1e-6 * kPi / 180,
+                        -1e-6 * kPi / 180, 1e-8, -1e-8, 1e-7, -1e-7, 1e-5, -1e-5}) {
+        q[4] = WrapAngle(base + t5);
+        const Pose X = UrForwardKinematics(q);
+        const IkSolutions all = UrInverseKinematicsAll(X, q[5]);
+        if (all.status != IkStatus::kOk) continue;  // the draw is outside the workspace
+        ++cases;
+        for (int k = 0; k < all.count; ++k) {
+          const Pose Xk = UrForwardKinematics(all.q_rad[k]);
+          worst_p = std::max(worst_p, PosErr(Xk, X));
+          worst_R = std::max(worst_R, (Xk.linear() - X.linear()).norm());
+        }
+        const IkResult r = UrInverseKinematicsNearest(X, q);
+        ASSERT_EQ(r.status, IkStatus::kOk) << "draw " << n << " theta5 " << q[4];
+        const double s5 = std::abs(std::sin(q[4]));
+        const bool singular = s5 < kWristSingularSin;
+        EXPECT_EQ(r.singular.wrist, singular) << q[4];
+        for (int i = 0; i < 6; ++i) {
+          const double dq = std::abs(WrapAngle(r.q_rad[i] - q[i]));
+          if (singular || i == 0 || i == 4) {
+            EXPECT_LT(dq, kSeedTol_rad) << "draw " << n << " theta5 " << q[4] << " joint " << i;
+            worst_q = std::max(worst_q, dq);
+          } else {
+            EXPECT_LT(dq * s5, kNearSingularGain) << "draw " << n << " theta5 " << q[4] << " joint " << i;
+            worst_gain = std::max(worst_gain, dq * s5);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(cases, 1000);
+  EXPECT_LT(worst_p, kExactTol);
+  EXPECT_LT(worst_R, kExactTol);
+  std::printf("near-singular wrist: %d poses, worst |dp| %.2e m, worst |dR| %.2e, worst seed |dq| %.2e rad "
+              "(every joint when singular, else pan and wrist_2), worst |dq| |sin theta5| %.2e (others)\n",
+              cases, worst_p, worst_R, worst_q, worst_gain);
 }
 
 TEST(Ur5Ik, ShoulderSingularityMergesBranches) {

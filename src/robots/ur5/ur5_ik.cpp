@@ -68,19 +68,27 @@ IkSolutions UrInverseKinematicsAll(const Pose& X_Base_flange, double theta6_hint
   for (double t1 : theta1) {
     const double s1 = std::sin(t1), c1 = std::cos(t1);
     // wrist: z1 in flange coordinates is (s5 c6, -s5 s6, c5)
-    const double c5 = std::clamp(Z.x() * s1 - Z.y() * c1, -1.0, 1.0);
+    const double c5 = Z.x() * s1 - Z.y() * c1;
     const double x_z1 = X.x() * s1 - X.y() * c1;   //  s5 c6
     const double y_z1 = Y.x() * s1 - Y.y() * c1;   // -s5 s6
+    // |sin theta5| = |z6 x z1| from the two other components: exact to ~1e-16 however small
+    // (acos(c5) cannot resolve |sin theta5| below ~1.5e-8)
+    const double abs_s5 = std::hypot(x_z1, y_z1);
+    const bool wrist_singular = abs_s5 < kWristSingularSin;
+    out.singular.wrist |= wrist_singular;
     for (int wrist_sign : {1, -1}) {
-      const double t5 = wrist_sign * std::acos(c5);
-      const double s5 = std::sin(t5);
-      double t6;
-      if (std::abs(s5) < kWristSingularSin) {
-        // wrist singular: z6 is parallel to z4, only theta4 + theta6 is defined; keep the hint
-        out.singular.wrist = true;
+      double t5, t6;
+      if (wrist_singular) {
+        // z6 is parallel to z4, only theta4 +- theta6 is defined: theta6 keeps the hint and
+        // theta5 takes z1's component along the hint's (c6, -s6), so a hint on the true theta6
+        // gives the pose exactly; W- is W+ with theta4 + pi, theta6 - pi (reported once)
+        if (wrist_sign < 0) continue;
         t6 = theta6_hint_rad;
+        const double s5 = x_z1 * std::cos(t6) - y_z1 * std::sin(t6);
+        t5 = std::atan2(s5, c5);
       } else {
-        t6 = std::atan2(-y_z1 / s5, x_z1 / s5);
+        t5 = std::atan2(wrist_sign * abs_s5, c5);
+        t6 = std::atan2(-wrist_sign * y_z1, wrist_sign * x_z1);
       }
       // the planar 3R arm: X_1_4 = X_0_1^-1 X_0_6 X_5_6^-1 X_4_5^-1
       const Pose X_01 = DhTransform(t1, dh.d_m[0], dh.a_m[0], dh.alpha_rad[0]);

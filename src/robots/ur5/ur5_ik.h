@@ -8,12 +8,13 @@
 //  - the wrist centre p5 = p6 - d6 z6 lies at distance d4 from the vertical plane through z0
 //    that is normal to z1 = (sin t1, -cos t1, 0):  p5 . z1 = d4        -> theta1 (2 branches)
 //  - z1 seen from the flange is (s5 c6, -s5 s6, c5):                   -> theta5 (+-), theta6
+//    (|s5| = |z6 x z1| from the first two components, exact however small; not acos(c5))
 //  - joints 2, 3, 4 form a planar 3R arm in frame 1:                   -> theta3 (+-), theta2,
 //                                                                         theta4
-// Singularities: wrist (sin theta5 ~ 0: theta4 and theta6 turn about one axis, theta6 is taken
-// from the seed), shoulder (|p5_xy| ~ d4: the two theta1 branches merge), elbow (arm stretched or
-// folded: the two theta3 branches merge). Outside the workspace the status says which condition
-// failed.
+// Singularities: wrist (|sin theta5| < kWristSingularSin: theta4 and theta6 turn about one axis,
+// theta6 is taken from the seed, theta5 keeps the sign that matches it, W- merges into W+),
+// shoulder (|p5_xy| ~ d4: the two theta1 branches merge), elbow (arm stretched or folded: the two
+// theta3 branches merge). Outside the workspace the status says which condition failed.
 
 #include <array>
 
