@@ -3,8 +3,10 @@
 #include <png.h>
 
 #include <cstdio>
-#include <filesystem>
+#include <optional>
+#include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "render/render_error.h"
 
 namespace teletwin::render {
@@ -15,24 +17,27 @@ void WritePng(const std::string& path, const Image& image) {
     throw RenderError("PNG '" + path + "': image has an invalid size " + std::to_string(image.width) +
                       "x" + std::to_string(image.height));
   }
-  const std::string tmp = path + ".tmp";
+  // libpng opens the temporary file by name; AtomicFile removes it unless committed
+  std::optional<AtomicFile> file;
+  try {
+    file.emplace(path);
+  } catch (const std::runtime_error& e) {
+    throw RenderError(std::string("PNG: ") + e.what());
+  }
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGB;
-  if (!png_image_write_to_file(&png, tmp.c_str(), 0, image.rgb.data(), image.width * 3, nullptr)) {
+  if (!png_image_write_to_file(&png, file->TemporaryPath().c_str(), 0, image.rgb.data(), image.width * 3, nullptr)) {
     const std::string why = png.message;
     png_image_free(&png);
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
     throw RenderError("cannot write PNG '" + path + "': " + why);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw RenderError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  try {
+    file->Commit();
+  } catch (const std::runtime_error& e) {
+    throw RenderError(std::string("PNG: ") + e.what());
   }
 }
 

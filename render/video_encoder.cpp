@@ -10,7 +10,7 @@ extern "C" {
 }
 
 #include <cstring>
-#include <filesystem>
+#include <stdexcept>
 
 #include "render/render_error.h"
 
@@ -61,12 +61,18 @@ VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(option
   }
   if (options.fps <= 0) throw RenderError("video '" + path + "': fps must be positive, got " + std::to_string(options.fps));
   if (options.threads <= 0) throw RenderError("video '" + path + "': threads must be positive");
-  tmp_path_ = path + ".tmp";
+  // libav opens the temporary file by name (avio_open); AtomicFile removes it unless committed
+  try {
+    file_.emplace(path);
+  } catch (const std::runtime_error& e) {
+    throw RenderError("video: " + std::string(e.what()));
+  }
+  const std::string& tmp_path = file_->TemporaryPath();
   // x264's per-file statistics go to stderr at ffmpeg's default INFO level; keep warnings only
   // unless the application chose a level itself
   if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_WARNING);
 
-  int err = avformat_alloc_output_context2(&fmt_, nullptr, "mp4", tmp_path_.c_str());
+  int err = avformat_alloc_output_context2(&fmt_, nullptr, "mp4", tmp_path.c_str());
   if (err < 0 || !fmt_) Fail("cannot create the mp4 muxer", err);
   // no wall-clock metadata, no library version strings
   fmt_->flags |= AVFMT_FLAG_BITEXACT;
@@ -101,8 +107,8 @@ VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(option
   stream_->avg_frame_rate = ctx_->framerate;
   stream_->r_frame_rate = ctx_->framerate;
 
-  err = avio_open(&fmt_->pb, tmp_path_.c_str(), AVIO_FLAG_WRITE);
-  if (err < 0) Fail("cannot open '" + tmp_path_ + "' for writing", err);
+  err = avio_open(&fmt_->pb, tmp_path.c_str(), AVIO_FLAG_WRITE);
+  if (err < 0) Fail("cannot open '" + tmp_path + "' for writing", err);
   AVDictionary* mux_opts = nullptr;
   av_dict_set(&mux_opts, "movflags", "+faststart", 0);
   err = avformat_write_header(fmt_, &mux_opts);
@@ -132,8 +138,7 @@ VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(option
 VideoEncoder::~VideoEncoder() {
   if (!closed_) {
     Free();
-    std::error_code ec;
-    std::filesystem::remove(tmp_path_, ec);
+    file_.reset();  // removes the temporary file
   }
 }
 
@@ -154,8 +159,7 @@ void VideoEncoder::Fail(const std::string& what, int av_error) {
   std::string msg = "video '" + options_.path + "': " + what;
   if (av_error < 0) msg += ": " + AvErrorText(av_error);
   Free();
-  std::error_code ec;
-  std::filesystem::remove(tmp_path_, ec);
+  file_.reset();   // removes the temporary file
   closed_ = true;  // nothing left to clean up
   throw RenderError(msg);
 }
@@ -196,7 +200,7 @@ void VideoEncoder::Encode(AVFrame* frame) {
     av_packet_rescale_ts(packet_, ctx_->time_base, stream_->time_base);
     packet_->stream_index = stream_->index;
     err = av_interleaved_write_frame(fmt_, packet_);
-    if (err < 0) Fail("cannot write to '" + tmp_path_ + "'", err);
+    if (err < 0) Fail("cannot write to '" + file_->TemporaryPath() + "'", err);
   }
 }
 
@@ -206,16 +210,17 @@ void VideoEncoder::Close() {
   int err = av_write_trailer(fmt_);
   if (err < 0) Fail("cannot finish the mp4 (faststart rewrite)", err);
   err = avio_closep(&fmt_->pb);
-  if (err < 0) Fail("cannot close '" + tmp_path_ + "'", err);
+  if (err < 0) Fail("cannot close '" + file_->TemporaryPath() + "'", err);
   Free();
-  std::error_code ec;
-  std::filesystem::rename(tmp_path_, options_.path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp_path_, ec);
-    closed_ = true;
-    throw RenderError("video '" + options_.path + "': cannot rename '" + tmp_path_ + "': " + ec.message());
-  }
   closed_ = true;
+  // fsync, rename over the target, fsync the folder (the temporary is removed on failure)
+  try {
+    file_->Commit();
+  } catch (const std::runtime_error& e) {
+    file_.reset();
+    throw RenderError("video: " + std::string(e.what()));
+  }
+  file_.reset();
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -3,17 +3,19 @@
 // +faststart so browsers play it while it downloads). Frames come at a fixed rate with exact
 // timestamps (pts = frame index). The output is deterministic: the same frames give a
 // byte-identical file (bitexact muxer and codec flags, no creation_time, fixed x264 thread count).
-// The file is encoded to path + ".tmp" and renamed on Close(), so a reader never sees a partial
-// video.
+// The file is encoded to a temporary file in the same folder and fsynced and renamed on Close()
+// (core/atomic_file.h), so a reader never sees a partial video.
 
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "render/image.h"
 
 struct AVFormatContext;
@@ -60,7 +62,7 @@ class VideoEncoder {
   [[noreturn]] void Fail(const std::string& what, int av_error);
 
   VideoEncoderOptions options_;
-  std::string tmp_path_;
+  std::optional<AtomicFile> file_;  // the temporary output (libav writes it by name)
   AVFormatContext* fmt_ = nullptr;
   AVCodecContext* ctx_ = nullptr;
   AVStream* stream_ = nullptr;

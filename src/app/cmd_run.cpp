@@ -7,7 +7,7 @@
 #include "args.h"
 #include "video_args.h"
 #include "command.h"
-#include "scenario/atomic_file.h"
+#include "core/atomic_file.h"
 #include "scenario/trial.h"
 
 namespace teletwin::app {
@@ -76,6 +76,7 @@ int RunSuite(const std::vector<std::string>& argv) {
     summary.push_back({{"scenario", r.scenario}, {"success", r.success}, {"termination", r.outcome.reason},
                        {"result", fs::relative(path, out).string()}});
   }
+  fs::create_directories(out);  // (no trial may have run)
   WriteFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
   std::printf("suite: %d scenarios, %d failed; results in %s\n", ran, failed, out.c_str());
   return failed ? 1 : 0;

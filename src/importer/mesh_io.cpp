@@ -15,6 +15,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "core/atomic_file.h"
+
 namespace teletwin::importer {
 namespace {
 
@@ -51,18 +53,12 @@ void Collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& X_pare
   for (unsigned c = 0; c < node->mNumChildren; ++c) Collect(scene, node->mChildren[c], X, out);
 }
 
+// the folder is created; the file is written atomically (core/atomic_file.h)
 void AtomicWrite(const std::string& path, const std::string& bytes) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const fs::path tmp = target.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write '" + tmp.string() + "'");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw std::runtime_error("cannot write '" + tmp.string() + "'");
-  }
-  fs::rename(tmp, target);
+  WriteFileAtomically(path, bytes);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "core/atomic_file.h"
 #include "core/types.h"
 #include "importer/mesh_io.h"
 #include "importer/teletwin_extension.h"
@@ -88,15 +89,14 @@ Pose ToPose(const urdf::Pose& p) {
   return X;
 }
 
+// the folder is created; the file is written atomically (core/atomic_file.h)
 void AtomicWriteText(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path().empty() ? fs::path(".") : path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw ImportError("cannot write '" + tmp.string() + "'");
+  try {
+    WriteFileAtomically(path.string(), text);
+  } catch (const std::runtime_error& e) {
+    throw ImportError(e.what());
   }
-  fs::rename(tmp, path);
 }
 
 // one URDF link merged into a MuJoCo body (itself or through fixed joints)

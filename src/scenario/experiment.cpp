@@ -9,7 +9,7 @@
 #include <set>
 
 #include "core/random.h"
-#include "scenario/atomic_file.h"
+#include "core/atomic_file.h"
 #include "teletwin_version.h"
 
 namespace teletwin {

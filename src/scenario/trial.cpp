@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "plugins/feedback_delivery.h"
-#include "scenario/atomic_file.h"
+#include "core/atomic_file.h"
 #include "scenario/twin_driver.h"
 #include "scenario/video_capture.h"
 #include "teletwin_version.h"

@@ -22,7 +22,7 @@ TEST(PngWriterTest, RandomImagesRoundTripExactly) {
     for (auto& b : im.rgb) b = static_cast<uint8_t>(rng.Below(256));
     const std::string path = dir + "/img" + std::to_string(trial) + ".png";
     WritePng(path, im);
-    EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+    EXPECT_EQ(test::TemporariesNextTo(path), 0);
     const Image back = ReadPng(path);
     ASSERT_EQ(back.width, im.width);
     ASSERT_EQ(back.height, im.height);

@@ -4,12 +4,21 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "core/types.h"
 #include "render/image.h"
 
 namespace teletwin::render::test {
+
+// temporary files (core/atomic_file.h: hidden, ending in .tmp) left in the folder of path
+inline int TemporariesNextTo(const std::string& path) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
+    n += e.path().extension() == ".tmp";
+  return n;
+}
 
 // a red sphere at (0.3, 0, 0.7), a blue sphere on a slide joint along x at (-0.3, 0, 0.3) and a
 // camera at (0, -2, 0.5) looking along +y with x to the right and z up, fovy 45 deg; no floor,

@@ -81,7 +81,7 @@ TEST(VideoEncoderTest, FileOpensWithRightCountSizeAndRate) {
   ASSERT_NE(moov, std::string::npos);
   ASSERT_NE(mdat, std::string::npos);
   EXPECT_LT(moov, mdat);
-  EXPECT_FALSE(fs::exists(o.path + ".tmp"));
+  EXPECT_EQ(test::TemporariesNextTo(o.path), 0);
 }
 
 TEST(VideoEncoderTest, SameFramesGiveIdenticalBytes) {
@@ -178,11 +178,11 @@ TEST(VideoEncoderTest, WrittenAtomically) {
     for (const Image& f : frames) enc.Push(f);
     // before Close only the temporary file exists
     EXPECT_FALSE(fs::exists(o.path));
-    EXPECT_TRUE(fs::exists(o.path + ".tmp"));
+    EXPECT_EQ(test::TemporariesNextTo(o.path), 1);
   }
   // destroyed without Close: nothing is left behind
   EXPECT_FALSE(fs::exists(o.path));
-  EXPECT_FALSE(fs::exists(o.path + ".tmp"));
+  EXPECT_EQ(test::TemporariesNextTo(o.path), 0);
 }
 
 }  // namespace
