@@ -22,12 +22,15 @@ struct LinkConfig {
 
 // Messages are kept in a ring of slots that are copy-assigned, so a link carrying fixed-size
 // messages (joint vectors of one robot) allocates nothing once its ring is large enough; the ring
-// doubles when more messages are in flight than it holds.
+// doubles when more messages are in flight than it holds. Every slot starts as a copy of
+// `prototype`: one sized like the messages (joint vectors of the robot's size) means no slot
+// allocates on its first use either.
 template <typename T>
 class LinkChannel {
  public:
-  LinkChannel(LinkConfig config, uint64_t seed, std::string_view stream, size_t capacity = 64)
-      : config_(config), rng_(seed, stream), slots_(std::max<size_t>(capacity, 1)) {
+  LinkChannel(LinkConfig config, uint64_t seed, std::string_view stream, size_t capacity = 64, const T& prototype = T{})
+      : config_(config), rng_(seed, stream), prototype_{0.0, prototype},
+        slots_(std::max<size_t>(capacity, 1), prototype_) {
     if (config_.delay_s < 0 || config_.jitter_s < 0 || config_.loss < 0 || config_.loss >= 1)
       throw std::invalid_argument("LinkChannel: delay and jitter must be >= 0 and loss in [0, 1)");
   }
@@ -84,13 +87,14 @@ class LinkChannel {
     T message{};
   };
   void Grow() {
-    std::vector<Item> bigger(slots_.size() * 2);
+    std::vector<Item> bigger(slots_.size() * 2, prototype_);
     for (size_t i = 0; i < size_; ++i) bigger[i] = std::move(slots_[(head_ + i) % slots_.size()]);
     slots_ = std::move(bigger);
     head_ = 0;
   }
   LinkConfig config_;
   Rng rng_;
+  Item prototype_;  // what a new slot starts as
   std::vector<Item> slots_;
   size_t head_ = 0, size_ = 0;
   size_t sent_ = 0, lost_ = 0;

@@ -5,7 +5,9 @@
 namespace teletwin {
 
 JointWaypoints::JointWaypoints(std::string name, JointWaypointsConfig config, RobotPort* port)
-    : name_(std::move(name)), config_(std::move(config)), port_(port) {}
+    : name_(std::move(name)), config_(std::move(config)), port_(port) {
+  reach_times_s_.reserve(config_.waypoints_rad.size());  // no allocation while running
+}
 
 PluginStatus JointWaypoints::Update(TickContext& ctx) {
   if (index_ >= config_.waypoints_rad.size()) return PluginStatus::kDone;

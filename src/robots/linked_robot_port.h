@@ -37,14 +37,14 @@ class LinkedRobotPort : public RobotPort, public RobotProcess {
 
  private:
   RobotPort* inner_;
-  LinkChannel<RobotCommand> commands_;
+  LinkChannel<RobotCommandSlot> commands_;  // slots keep every command kind's storage
   LinkChannel<JointState> states_;
   double state_period_s_;
   double next_state_s_ = 0;
   EventLog* events_;
   JointState latest_;
   // scratch, reused every cycle so the link allocates nothing in steady state
-  RobotCommand delivered_;
+  RobotCommandSlot outgoing_, delivered_;
   JointState sample_;
 };
 

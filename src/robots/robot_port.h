@@ -9,6 +9,7 @@
 //
 // Pure code (Eigen only): drivers for real controllers implement this without MuJoCo.
 
+#include <array>
 #include <map>
 #include <string>
 #include <variant>
@@ -64,6 +65,35 @@ using RobotCommand = std::variant<JointMove, JointServo, LinearMove, GripperMove
 // "joint_move", "joint_servo", "linear_move", "gripper", "hold"
 const char* CommandName(const RobotCommand& c);
 
+// A RobotCommand holder for buffers that are copied into every cycle (the link's ring): it
+// keeps one command of every kind, so assigning a command of another kind than the last reuses
+// that kind's joint vector instead of destroying and reallocating it (what assigning a plain
+// RobotCommand does). Allocates only the first time a kind of a new size arrives.
+class RobotCommandSlot {
+ public:
+  RobotCommandSlot() = default;
+  // joint commands sized for an arm of dof joints up front
+  explicit RobotCommandSlot(int dof) {
+    std::get<JointMove>(kinds_[0]).q_rad = VecX::Zero(dof);
+    std::get<JointServo>(kinds_[1]).q_rad = VecX::Zero(dof);
+  }
+  RobotCommandSlot(const RobotCommandSlot&) = default;
+  // copies the active command only
+  RobotCommandSlot& operator=(const RobotCommandSlot& other) { return *this = other.Get(); }
+  RobotCommandSlot& operator=(const RobotCommand& command) {
+    // same alternative on both sides: the variant assigns the member (VecX keeps its storage)
+    kinds_[command.index()] = command;
+    active_ = command.index();
+    return *this;
+  }
+  const RobotCommand& Get() const { return kinds_[active_]; }
+
+ private:
+  std::array<RobotCommand, std::variant_size_v<RobotCommand>> kinds_{JointMove{}, JointServo{}, LinearMove{},
+                                                                      GripperMove{}, Hold{}};
+  size_t active_ = 4;  // Hold
+};
+
 class RobotPort {
  public:
   virtual ~RobotPort() = default;
@@ -88,8 +118,11 @@ class RobotPort {
   // check locally (sizes, finite numbers, ranges) and refuses with a status
   virtual PortStatus Send(double now_s, const RobotCommand& command) = 0;
 
-  // shorthands
-  PortStatus SendJoint(double now_s, const VecX& q_target_rad) { return Send(now_s, JointMove{q_target_rad}); }
+  // shorthands (the joint target is copied into a scratch command: no allocation once sized)
+  PortStatus SendJoint(double now_s, const VecX& q_target_rad) {
+    std::get<JointMove>(joint_move_).q_rad = q_target_rad;
+    return Send(now_s, joint_move_);
+  }
   PortStatus SendGripper(double now_s, double opening_m) { return Send(now_s, GripperMove{opening_m}); }
   // the latest state in one call (Read then State), for commanders outside the loop and tests
   PortStatus Read(double now_s, JointState& out) {
@@ -97,6 +130,9 @@ class RobotPort {
     out = State();
     return s;
   }
+
+ private:
+  RobotCommand joint_move_ = JointMove{};  // scratch of SendJoint
 };
 
 // A simulated robot end's process that advances with simulated time: a link delivering what has
