@@ -7,6 +7,7 @@
 // every delivery to feedback.csv. Operator models never read the simulation's state otherwise.
 // Channel names are dotted (`tcp_virtual.x`); Declare3 declares the three of a vector.
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -53,6 +54,78 @@ class FeedbackSource {
   virtual void DeclareFeedback(OperatorFeedback& feedback) = 0;
   // writes the current values into the declared channels (every robot cycle)
   virtual void PublishFeedback(double now_s, OperatorFeedback& feedback) const = 0;
+};
+
+// A view (a struct of what a display shows) as channels, from one table of its fields: the
+// source declares and writes them, the operator end binds and reads them, so both sides use the
+// same names and the numbers are copied exactly. A field is 1 number (`name`), 3 (`name.x/y/z`)
+// or 9 (`name.00` .. `name.22`, row-major).
+template <typename View>
+class ViewChannels {
+ public:
+  struct Field {
+    std::string name;
+    int size;                                          // 1, 3 or 9
+    std::function<void(const View&, double*)> get;     // writes `size` numbers
+    std::function<void(View&, const double*)> set;     // reads `size` numbers
+  };
+  explicit ViewChannels(std::vector<Field> fields) : fields_(std::move(fields)), index_(fields_.size(), -1) {}
+
+  void Declare(OperatorFeedback& fb) {
+    for (size_t i = 0; i < fields_.size(); ++i) {
+      const Field& f = fields_[i];
+      for (int k = 0; k < f.size; ++k) {
+        const int j = fb.Declare(ChannelName(f, k));
+        if (k == 0) index_[i] = j;
+      }
+    }
+  }
+  // false when the feedback does not carry this view (its first field is missing)
+  bool Bind(const OperatorFeedback& fb) {
+    for (size_t i = 0; i < fields_.size(); ++i) {
+      index_[i] = fb.Find(ChannelName(fields_[i], 0));
+      if (index_[i] < 0 && i == 0) return false;
+    }
+    return true;
+  }
+  void Write(const View& view, OperatorFeedback& fb) const {
+    double x[9];
+    for (size_t i = 0; i < fields_.size(); ++i) {
+      if (index_[i] < 0) continue;
+      fields_[i].get(view, x);
+      for (int k = 0; k < fields_[i].size; ++k) fb.Set(index_[i] + k, x[k]);
+    }
+  }
+  void Read(const OperatorFeedback& fb, View& view) const {
+    double x[9];
+    for (size_t i = 0; i < fields_.size(); ++i) {
+      if (index_[i] < 0) continue;
+      for (int k = 0; k < fields_[i].size; ++k) x[k] = fb.Get(index_[i] + k);
+      fields_[i].set(view, x);
+    }
+  }
+
+  // helpers for the usual field types
+  static Field Number(std::string name, double View::*m) {
+    return {std::move(name), 1, [m](const View& v, double* x) { x[0] = v.*m; }, [m](View& v, const double* x) { v.*m = x[0]; }};
+  }
+  static Field Flag(std::string name, bool View::*m) {
+    return {std::move(name), 1, [m](const View& v, double* x) { x[0] = v.*m ? 1 : 0; },
+            [m](View& v, const double* x) { v.*m = x[0] != 0; }};
+  }
+  static Field Vector(std::string name, Vec3 View::*m) {
+    return {std::move(name), 3, [m](const View& v, double* x) { Eigen::Map<Vec3>{x} = v.*m; },
+            [m](View& v, const double* x) { v.*m = Eigen::Map<const Vec3>(x); }};
+  }
+
+ private:
+  static std::string ChannelName(const Field& f, int k) {
+    if (f.size == 1) return f.name;
+    if (f.size == 3) return f.name + "." + "xyz"[k];
+    return f.name + "." + std::to_string(k / 3) + std::to_string(k % 3);
+  }
+  std::vector<Field> fields_;
+  std::vector<int> index_;  // first channel of each field, -1 when absent
 };
 
 // the standard channel of haptic devices: the force to render, N, in the tracker frame

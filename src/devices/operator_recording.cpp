@@ -12,6 +12,20 @@ namespace {
 constexpr int kPointColumns = 8;
 constexpr int kColumns = 1 + kTrackedCount * kPointColumns + 10 + 1 + 2;
 
+// the numbers of one CSV row; throws std::runtime_error naming `where` and the column
+std::vector<double> ParseCsvNumbers(const std::string& line, const std::string& where) {
+  std::vector<double> v;
+  const char* p = line.c_str();
+  while (*p) {
+    char* end = nullptr;
+    const double x = std::strtod(p, &end);
+    if (end == p) throw std::runtime_error(where + ": column " + std::to_string(v.size() + 1) + " is not a number");
+    v.push_back(x);
+    p = *end == ',' ? end + 1 : end;
+  }
+  return v;
+}
+
 }  // namespace
 
 bool SameFrame(const OperatorFrame& a, const OperatorFrame& b) {
@@ -77,16 +91,7 @@ OperatorRecording ReadOperatorCsv(const std::string& path) {
       header = true;
       continue;
     }
-    std::vector<double> v;
-    const char* p = line.c_str();
-    while (*p) {
-      char* end = nullptr;
-      const double x = std::strtod(p, &end);
-      if (end == p)
-        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": column " + std::to_string(v.size() + 1) + " is not a number");
-      v.push_back(x);
-      p = *end == ',' ? end + 1 : end;
-    }
+    const std::vector<double> v = ParseCsvNumbers(line, path + ":" + std::to_string(lineno));
     const int columns = kColumns + (with_read ? 1 : 0);
     if (static_cast<int>(v.size()) != columns)
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + std::to_string(v.size()) + " columns, expected " +
@@ -175,23 +180,12 @@ FeedbackRecord ReadFeedbackCsv(const std::string& path) {
       header = true;
       continue;
     }
-    const char* p = line.c_str();
-    size_t col = 0;
-    while (*p) {
-      char* end = nullptr;
-      const double x = std::strtod(p, &end);
-      if (end == p) throw std::runtime_error(where + ": column " + std::to_string(col + 1) + " is not a number");
-      if (col == 0) {
-        if (!r.stamps_s.empty() && x <= r.stamps_s.back()) throw std::runtime_error(where + ": time_s does not increase");
-        r.stamps_s.push_back(x);
-      } else {
-        r.values.push_back(x);
-      }
-      ++col;
-      p = *end == ',' ? end + 1 : end;
-    }
-    if (col != r.names.size() + 1)
-      throw std::runtime_error(where + ": " + std::to_string(col) + " columns, expected " + std::to_string(r.names.size() + 1));
+    const std::vector<double> v = ParseCsvNumbers(line, where);
+    if (v.size() != r.names.size() + 1)
+      throw std::runtime_error(where + ": " + std::to_string(v.size()) + " columns, expected " + std::to_string(r.names.size() + 1));
+    if (!r.stamps_s.empty() && v[0] <= r.stamps_s.back()) throw std::runtime_error(where + ": time_s does not increase");
+    r.stamps_s.push_back(v[0]);
+    r.values.insert(r.values.end(), v.begin() + 1, v.end());
   }
   if (!header) throw std::runtime_error(path + ": no time_s header");
   return r;

@@ -126,7 +126,7 @@ TEST(VmsHuman, GloveClosesIntoGesture0WithinTheGestureTimeAndTheDwell) {
   VmsHumanOperator human(task, p, 3);
   // shown on the display: the scene through the feedback channel
   OperatorFeedback feedback;
-  VmsSceneChannels channels;
+  VmsSceneChannels channels = MakeVmsSceneChannels();
   channels.Declare(feedback);
   channels.Write(scene, feedback);
   feedback.stamp_s = 0;

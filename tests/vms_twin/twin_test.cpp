@@ -312,22 +312,25 @@ class StuckRobot : public RobotPort {
   JointState state_;
 };
 
-// a hand that grasps the tip at once and pulls it 20 cm sideways
+// a hand that grasps the tip at once and pulls it sideways at speed_m_s for pull_s (default: 20 cm
+// in 0.5 s), tracked until lost_at_s
 class PullingHand : public OperatorDevice {
  public:
-  explicit PullingHand(Vec3 p_Tracker_tip) : tip_(p_Tracker_tip) {}
+  explicit PullingHand(Vec3 p_Tracker_tip, double speed_m_s = 0.4, double pull_s = 0.5, double lost_at_s = 1e9)
+      : tip_(p_Tracker_tip), speed_(speed_m_s), pull_s_(pull_s), lost_at_s_(lost_at_s) {}
   std::string Name() const override { return "pulling"; }
   DeviceStatus Read(double t, OperatorFrame& out) override {
     out = OperatorFrame();
     out.stamp_s = t;
-    out.X_Tracker_point[static_cast<int>(Tracked::kRightHand)].translation() = tip_ + Vec3(0, std::min(t, 0.5) * 0.4, 0);
-    out.valid[static_cast<int>(Tracked::kRightHand)] = true;
+    out.X_Tracker_point[static_cast<int>(Tracked::kRightHand)].translation() = tip_ + Vec3(0, std::min(t, pull_s_) * speed_, 0);
+    out.valid[static_cast<int>(Tracked::kRightHand)] = t < lost_at_s_;
     out.glove_right.fill(0.9);
     return DeviceStatus::kOk;
   }
 
  private:
   Vec3 tip_;
+  double speed_, pull_s_, lost_at_s_;
 };
 
 TEST(VmsPlugin, TheMasterIsReseededOnTheFedBackThetaWhenTheRobotDoesNotFollow) {
@@ -394,24 +397,6 @@ TEST(VmsPlugin, TheMasterIsReseededOnTheFedBackThetaWhenTheRobotDoesNotFollow) {
   }
 }
 
-// a hand that grasps the tip, yanks it 0.6 m sideways in 0.2 s and is then lost by the tracker
-class YankingHand : public OperatorDevice {
- public:
-  explicit YankingHand(Vec3 p_Tracker_tip) : tip_(p_Tracker_tip) {}
-  std::string Name() const override { return "yanking"; }
-  DeviceStatus Read(double t, OperatorFrame& out) override {
-    out = OperatorFrame();
-    out.stamp_s = t;
-    out.X_Tracker_point[static_cast<int>(Tracked::kRightHand)].translation() = tip_ + Vec3(0, std::min(t, 0.2) * 3.0, 0);
-    out.valid[static_cast<int>(Tracked::kRightHand)] = t < 1.0;
-    out.glove_right.fill(0.9);
-    return DeviceStatus::kOk;
-  }
-
- private:
-  Vec3 tip_;
-};
-
 TEST(VmsPlugin, EveryMasterEventKindReachesTheTrialEvents) {
   ModelPtr model = LoadModel(kPositioningScene);
   DataPtr d = MakeData(model.get());
@@ -423,7 +408,7 @@ TEST(VmsPlugin, EveryMasterEventKindReachesTheTrialEvents) {
   c.vms.limits = view.Info().limits;
   vms::VirtualRobotKinematics k(model.get());
   const Vec3 tip_tracker = c.p_Tracker_hand_init_m[1] + (k.TcpWorld() - c.p_World_hand_init_m[1]) / c.hand_scale;
-  YankingHand hand(tip_tracker);
+  PullingHand hand(tip_tracker, 3.0, 0.2, 1.0);  // yanks 0.6 m in 0.2 s, lost by the tracker at 1 s
   StuckRobot port(model.get(), q0);
   EventLog events;
   vms::VmsPlugin plugin("vms", c, model.get(), &port, &hand, q0);

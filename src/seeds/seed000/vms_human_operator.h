@@ -73,7 +73,7 @@ class VmsHumanOperator : public OperatorDevice {
   Tremor tremor_;
   const VmsSceneView* scene_ = nullptr;  // &seen_ once the display has shown something
   VmsSceneView seen_;
-  VmsSceneChannels channels_;
+  VmsSceneChannels channels_ = MakeVmsSceneChannels();
   bool bound_ = false;
   HumanPhase phase_ = HumanPhase::kStart;
   Submovement sub_;                     // right hand, tracker frame

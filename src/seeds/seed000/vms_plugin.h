@@ -104,7 +104,7 @@ class VmsPlugin : public Plugin, public OverlaySource, public ViewpointSource, p
   std::vector<VecX> history_;  // ring of theta_d (capacity window / period + 1)
   size_t history_head_ = 0, history_size_ = 0;
   VmsSceneView scene_;
-  VmsSceneChannels channels_;
+  VmsSceneChannels channels_ = MakeVmsSceneChannels();
   VmsPluginState state_;
   Vec3 last_tcp_ = Vec3::Zero();
   const mjData* d_ = nullptr;     // the trial's data (ghost qpos is its qpos with the arm at theta_d)

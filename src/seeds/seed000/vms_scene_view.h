@@ -32,17 +32,9 @@ struct VmsSceneView {
   }
 };
 
-// The scene's channels on the operator feedback (names "vms.*"): declared by the VMS plugin,
-// bound by the operator model; values are copied exactly, so what is perceived is what was shown.
-struct VmsSceneChannels {
-  int valid = -1, stamp = -1, tcp_virtual = -1, tcp_measured = -1, v_tcp_virtual = -1, hand_scale = -1, R = -1;
-  std::array<int, 2> hand{-1, -1}, action{-1, -1}, in_selection{-1, -1}, hand_init{-1, -1}, tracker_init{-1, -1};
-
-  void Declare(OperatorFeedback& fb);
-  // finds the channels; false when the feedback does not carry a VMS scene
-  bool Bind(const OperatorFeedback& fb);
-  void Write(const VmsSceneView& scene, OperatorFeedback& fb) const;
-  void Read(const OperatorFeedback& fb, VmsSceneView& scene) const;
-};
+// The scene's channels on the operator feedback (names "vms.*"): declared and written by the VMS
+// plugin, bound and read by the operator model, from one table (vms_scene_view.cpp).
+using VmsSceneChannels = ViewChannels<VmsSceneView>;
+VmsSceneChannels MakeVmsSceneChannels();
 
 }  // namespace teletwin::vms

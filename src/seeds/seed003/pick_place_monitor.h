@@ -69,7 +69,7 @@ class PickPlaceMonitor : public Plugin, public OverlaySource, public FeedbackSou
   PickPlaceScene scene_;
   mutable MujocoTaskObserver cameras_;
   mutable VrTaskView view_;
-  VrTaskChannels channels_;
+  VrTaskChannels channels_ = MakeVrTaskChannels();
   bool grasped_ = false, lifted_ = false, success_ = false;
   int grasps_ = 0;
   int obstacle_contacts_ = 0;

@@ -82,62 +82,15 @@ VrOperatorModel::VrOperatorModel(VrOperatorConfig config)
   wait_until_s_ = config_.start_delay_s;
 }
 
-void VrTaskChannels::Declare(OperatorFeedback& fb) {
-  cube = fb.Declare3("task.cube");
-  cube_yaw = fb.Declare("task.cube_yaw");
-  goal = fb.Declare3("task.goal");
-  goal_floor = fb.Declare("task.goal_floor_z");
-  goal_rim = fb.Declare("task.goal_rim_z");
-  goal_has_yaw = fb.Declare("task.goal_has_yaw");
-  goal_yaw = fb.Declare("task.goal_yaw");
-  obstacle_top = fb.Declare("task.obstacle_top_z");
-  tcp = fb.Declare3("task.tcp");
-  tcp_yaw = fb.Declare("task.tcp_yaw");
-  gripper = fb.Declare("task.gripper_opening");
-}
-
-bool VrTaskChannels::Bind(const OperatorFeedback& fb) {
-  cube = fb.Find3("task.cube");
-  if (cube < 0) return false;
-  cube_yaw = fb.Find("task.cube_yaw");
-  goal = fb.Find3("task.goal");
-  goal_floor = fb.Find("task.goal_floor_z");
-  goal_rim = fb.Find("task.goal_rim_z");
-  goal_has_yaw = fb.Find("task.goal_has_yaw");
-  goal_yaw = fb.Find("task.goal_yaw");
-  obstacle_top = fb.Find("task.obstacle_top_z");
-  tcp = fb.Find3("task.tcp");
-  tcp_yaw = fb.Find("task.tcp_yaw");
-  gripper = fb.Find("task.gripper_opening");
-  return true;
-}
-
-void VrTaskChannels::Write(const VrTaskView& v, OperatorFeedback& fb) const {
-  fb.Set3(cube, v.p_cube_m);
-  fb.Set(cube_yaw, v.cube_yaw_rad);
-  fb.Set3(goal, v.p_goal_m);
-  fb.Set(goal_floor, v.goal_floor_z_m);
-  fb.Set(goal_rim, v.goal_rim_z_m);
-  fb.Set(goal_has_yaw, v.goal_has_yaw ? 1 : 0);
-  fb.Set(goal_yaw, v.goal_yaw_rad);
-  fb.Set(obstacle_top, v.obstacle_top_z_m);
-  fb.Set3(tcp, v.p_tcp_m);
-  fb.Set(tcp_yaw, v.tcp_yaw_rad);
-  fb.Set(gripper, v.gripper_opening_m);
-}
-
-void VrTaskChannels::Read(const OperatorFeedback& fb, VrTaskView& v) const {
-  v.p_cube_m = fb.Get3(cube);
-  v.cube_yaw_rad = fb.Get(cube_yaw);
-  v.p_goal_m = fb.Get3(goal);
-  v.goal_floor_z_m = fb.Get(goal_floor);
-  v.goal_rim_z_m = fb.Get(goal_rim);
-  v.goal_has_yaw = fb.Get(goal_has_yaw) != 0;
-  v.goal_yaw_rad = fb.Get(goal_yaw);
-  v.obstacle_top_z_m = fb.Get(obstacle_top);
-  v.p_tcp_m = fb.Get3(tcp);
-  v.tcp_yaw_rad = fb.Get(tcp_yaw);
-  v.gripper_opening_m = fb.Get(gripper);
+VrTaskChannels MakeVrTaskChannels() {
+  using C = VrTaskChannels;
+  using V = VrTaskView;
+  return VrTaskChannels({C::Vector("task.cube", &V::p_cube_m), C::Number("task.cube_yaw", &V::cube_yaw_rad),
+                         C::Vector("task.goal", &V::p_goal_m), C::Number("task.goal_floor_z", &V::goal_floor_z_m),
+                         C::Number("task.goal_rim_z", &V::goal_rim_z_m), C::Flag("task.goal_has_yaw", &V::goal_has_yaw),
+                         C::Number("task.goal_yaw", &V::goal_yaw_rad), C::Number("task.obstacle_top_z", &V::obstacle_top_z_m),
+                         C::Vector("task.tcp", &V::p_tcp_m), C::Number("task.tcp_yaw", &V::tcp_yaw_rad),
+                         C::Number("task.gripper_opening", &V::gripper_opening_m)});
 }
 
 DeviceStatus VrOperatorModel::Feedback(double, const OperatorFeedback& fb) {

@@ -53,15 +53,10 @@ class VrTaskObserver {
 };
 
 // The task view's channels on the operator feedback (names "task.*", robot base frame): declared
-// by the scene's camera feed (the pick and place monitor), bound by the operator model.
-struct VrTaskChannels {
-  int cube = -1, cube_yaw = -1, goal = -1, goal_floor = -1, goal_rim = -1, goal_has_yaw = -1, goal_yaw = -1,
-      obstacle_top = -1, tcp = -1, tcp_yaw = -1, gripper = -1;
-  void Declare(OperatorFeedback& fb);
-  bool Bind(const OperatorFeedback& fb);  // false when the feedback carries no task view
-  void Write(const VrTaskView& view, OperatorFeedback& fb) const;
-  void Read(const OperatorFeedback& fb, VrTaskView& view) const;
-};
+// and written by the scene's camera feed (the pick and place monitor), bound and read by the
+// operator model, from one table.
+using VrTaskChannels = ViewChannels<VrTaskView>;
+VrTaskChannels MakeVrTaskChannels();
 
 // what the operator has learned about the mapping (eq. 7) in practice
 struct VrMappingKnowledge {
@@ -152,7 +147,7 @@ class VrOperatorModel : public OperatorDevice {
       return valid;
     }
   } fed_;
-  VrTaskChannels channels_;
+  VrTaskChannels channels_ = MakeVrTaskChannels();
   int fb_alpha_ = -1, fb_scale_rotation_ = -1, fb_R_ = -1;
   bool bound_ = false;
   VrMappingKnowledge mapping_;
