@@ -28,7 +28,7 @@ struct TwinRobotConfig {
   // them with velocity feed-forward instead of stopping on each. Off: point-to-point moves.
   bool streaming = false;
   double stream_period_s = 0.008;
-  int ik_max_iterations = 200;        // for SendCartesian (damped least squares)
+  int ik_max_iterations = 200;        // for LinearMove on an arm without closed-form IK (damped least squares)
   double ik_tolerance_m = 1e-5;
 };
 

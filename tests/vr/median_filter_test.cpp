@@ -1,4 +1,4 @@
-// Tests of the tremor filter (src/core/vr/median_filter.h), seed 003 section III.
+// Tests of the tremor filter (src/seeds/seed003/pure/median_filter.h), seed 003 section III.
 #include "seeds/seed003/pure/median_filter.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Tests of the movel emulation (src/core/vr/movel.h).
+// Tests of the movel emulation (src/robots/ur5/movel.h).
 #include "robots/ur5/movel.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Tests of seed 003 eq. 7 and the clutch / trigger logic (src/core/vr/pose_delta_mapping.h).
+// Tests of seed 003 eq. 7 and the clutch / trigger logic (src/seeds/seed003/pure/pose_delta_mapping.h).
 #include "seeds/seed003/pure/pose_delta_mapping.h"
 
 #include <gtest/gtest.h>

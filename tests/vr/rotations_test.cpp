@@ -1,4 +1,4 @@
-// Tests of seed 003 eqs. 1-5, 8, 9 (src/core/vr/rotations.h).
+// Tests of seed 003 eqs. 1-5, 8, 9 (src/seeds/seed003/pure/rotations.h).
 #include "seeds/seed003/pure/rotations.h"
 
 #include <gtest/gtest.h>

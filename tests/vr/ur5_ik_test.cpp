@@ -1,4 +1,4 @@
-// Tests of the UR5 FK and closed-form IK (src/core/vr/ur5_ik.h).
+// Tests of the UR5 FK and closed-form IK (src/robots/ur5/ur5_ik.h).
 #include "robots/ur5/ur5_ik.h"
 
 #include <gtest/gtest.h>
