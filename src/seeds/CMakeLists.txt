@@ -2,11 +2,12 @@
 # teletwin::<name>_pure, Eigen and core only: MuJoCo must not leak in) and its plugins, operator
 # models, factories, config readers and experiment (library teletwin::<name>), with one
 # registration function Register_<name>(Registry&) in <name>/register.cpp. Adding a folder is
-# all a new seed needs: the list of modules is generated here.
+# all a new seed needs: the list of modules is generated here. A folder with only pure/ builds its
+# pure library (for its tests) and registers nothing.
 file(GLOB seed_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 set(seed_modules "")
 foreach(dir ${seed_dirs})
-  if(NOT IS_DIRECTORY ${dir} OR NOT EXISTS ${dir}/register.cpp)
+  if(NOT IS_DIRECTORY ${dir})
     continue()
   endif()
   get_filename_component(name ${dir} NAME)
@@ -20,6 +21,10 @@ foreach(dir ${seed_dirs})
     set(pure_target teletwin::${name}_pure)
   else()
     set(pure_target "")
+  endif()
+  # a seed whose pure algorithms have landed before its plugins has no register.cpp yet
+  if(NOT EXISTS ${dir}/register.cpp)
+    continue()
   endif()
   file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
   teletwin_module(${name} ${srcs} LINKS ${pure_target} teletwin::scenario)
