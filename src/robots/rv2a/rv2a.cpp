@@ -14,7 +14,7 @@ ArmSpec Rv2aSpec() {
   s.limits.max_speed_rad_s = DegToRadVec({150, 150, 180, 240, 180, 330});
   // ESTIMATE: about 0.2 s to full speed (not published), as rv2a.xml's teletwin_max_accel_deg_s2
   s.limits.max_accel_rad_s2 = DegToRadVec({750, 750, 900, 1200, 900, 1650});
-  // Mitsubishi CR1 controller: external control packets every ~7.1 ms (seed 000 section 3.3,
+  // Mitsubishi CR1 controller: external control packets every ~7.1 ms (seed 000 section 3.4,
   // seed 001: ~141 Hz), as config/defaults.yaml robots.rv2a.robot_cycle_s
   s.cycle_s = 0.0071;
   // docs/MODELS.md: open 0.02 m per finger (40 mm gap)

@@ -41,7 +41,7 @@ struct VmsConfig {
   // Table 3.4 for the RV-2A), from its robot module, the one source of the arm's numbers; a
   // trial sets them from the robot end's RobotInfo
   JointLimits limits = Rv2aSpec().limits;
-  // the robot motion control cycle, s (section 3.3: about 7.1 ms); a trial sets the robot's
+  // the robot motion control cycle, s (section 3.4: about 7.1 ms); a trial sets the robot's
   double cycle_s = Rv2aSpec().cycle_s;
   // section 2.3 / cases 1-1..2-2: virtual fixture on or off
   FixtureMode fixture = FixtureMode::kOff;
