@@ -16,9 +16,10 @@ namespace {
 
 using test::RobotSpec;
 
-// the task's acceptance figures
-constexpr double kFkPosition_m = 0.1e-3;
-constexpr double kFkAxis_deg = 0.01;
+// the MJCF and the independent chains agree to rounding (measured ~1e-15 m); the task's own
+// acceptance figures were 0.1 mm and 0.01 deg, far looser than this regression bound
+constexpr double kFkPosition_m = 1e-9;
+constexpr double kFkAxis_deg = 1e-5;  // an angle from acos(dot) resolves no better than ~1.2e-6 deg
 constexpr double kHoldPosition_m = 0.5e-3;
 constexpr int kRandomConfigurations = 200;
 // metadata are printed with 7 significant digits at most
