@@ -40,7 +40,9 @@ TEST(VrVariants, JitterOnTheLinkBreaksTheMovelStream) {
   const TrialResult steady = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05"});
   const TrialResult jittered = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05", "link.jitter_s=0.01"});
   ASSERT_TRUE(steady.success) << steady.failure;
-  if (jittered.success) EXPECT_GT(jittered.metrics.at("task.task_time_s"), steady.metrics.at("task.task_time_s") + 2.0);
+  if (jittered.success) {
+    EXPECT_GT(jittered.metrics.at("task.task_time_s"), steady.metrics.at("task.task_time_s") + 2.0);
+  }
   EXPECT_GT(jittered.metrics.at("teleop.clutches"), steady.metrics.at("teleop.clutches"));
   EXPECT_EQ(jittered.metrics.at("robot.safety_stops"), 0);
 }
