@@ -109,9 +109,14 @@ std::optional<VecX> ArmKinematics::Nearest(const Pose& X_BaseFlange, const VecX&
   return best;
 }
 
-const Arm& ArmById(const std::string& id) {
+const Arm* FindArm(const std::string& id) {
   for (const Arm& arm : Arms())
-    if (arm.spec.id == id) return arm;
+    if (arm.spec.id == id) return &arm;
+  return nullptr;
+}
+
+const Arm& ArmById(const std::string& id) {
+  if (const Arm* arm = FindArm(id)) return *arm;
   std::string known;
   for (const std::string& k : ArmIds()) {
     if (!known.empty()) known += ", ";

@@ -105,6 +105,9 @@ struct Arm {
 // the arm with this id; throws std::invalid_argument naming the id and the known ids
 const Arm& ArmById(const std::string& id);
 
+// the arm with this id, nullptr for an arm without a robot module (an imported one)
+const Arm* FindArm(const std::string& id);
+
 // ids of every known arm, in registration order
 std::vector<std::string> ArmIds();
 

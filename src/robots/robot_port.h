@@ -123,6 +123,11 @@ class RobotPort {
     std::get<JointMove>(joint_move_).q_rad = q_target_rad;
     return Send(now_s, joint_move_);
   }
+  // one sample of a joint stream, through a scratch command the same way
+  PortStatus SendServo(double now_s, const VecX& q_rad) {
+    std::get<JointServo>(joint_servo_).q_rad = q_rad;
+    return Send(now_s, joint_servo_);
+  }
   PortStatus SendGripper(double now_s, double opening_m) { return Send(now_s, GripperMove{opening_m}); }
   // the latest state in one call (Read then State), for commanders outside the loop and tests
   PortStatus Read(double now_s, JointState& out) {
@@ -132,7 +137,8 @@ class RobotPort {
   }
 
  private:
-  RobotCommand joint_move_ = JointMove{};  // scratch of SendJoint
+  RobotCommand joint_move_ = JointMove{};    // scratch of SendJoint
+  RobotCommand joint_servo_ = JointServo{};  // scratch of SendServo
 };
 
 // A simulated robot end's process that advances with simulated time: a link delivering what has

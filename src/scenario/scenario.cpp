@@ -1,6 +1,5 @@
 #include "scenario/scenario.h"
 
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -86,8 +85,7 @@ void ReadDefaults(ScenarioConfig& s, const std::string& robot) {
   YamlMap map(root, &src, "");
   ReadCommon(map, s);
   // a known arm's controller cycle is its robot module's (the one source of its numbers)
-  const std::vector<std::string> arms = ArmIds();
-  if (std::find(arms.begin(), arms.end(), robot) != arms.end()) s.robot_cycle_s = ArmById(robot).spec.cycle_s;
+  if (const Arm* arm = FindArm(robot)) s.robot_cycle_s = arm->spec.cycle_s;
   if (auto robots = map.Map("robots")) {
     // every robot's section is checked, not only the one in use
     for (const auto& kv : root["robots"]) {

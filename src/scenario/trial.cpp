@@ -59,10 +59,14 @@ Trial::Trial(ScenarioConfig config, const Registry& reg) : config_(std::move(con
                       c.robot_driver + "' is not one of: " + Join(reg.RobotDrivers()));
   robot_end_ = (*driver)(RobotDriverContext{c, m, d, events_});
   RobotPort& port = robot_end_->Port();
-  for (const auto& [what, status] : {std::pair{"configure", port.Configure()}, std::pair{"activate", port.Activate(d->time)}})
+  // in order: a port that failed to configure is not activated
+  const auto check = [&](const char* what, PortStatus status) {
     if (status != PortStatus::kOk)
       throw ConfigError(c.file + ": robot driver '" + c.robot_driver + "' (port " + port.Name() + "): " + what + " returned " +
                         ToString(status));
+  };
+  check("configure", port.Configure());
+  check("activate", port.Activate(d->time));
 
   if (c.operator_model != "none") {
     const OperatorFactory* f = reg.Operator(c.operator_model);

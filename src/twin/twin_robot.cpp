@@ -22,11 +22,8 @@ TwinRobot::TwinRobot(const mjModel* m, mjData* d, EventLog* events, TwinRobotCon
   limiter_.Reset(q_);
   v_ff_ = VecX::Zero(view_.Dof());
   // a known arm's closed-form IK (the MJCF is held to the robot module by tests/robots)
-  const std::vector<std::string> ids = ArmIds();
-  if (std::find(ids.begin(), ids.end(), view_.Info().id) != ids.end()) {
-    const Arm& arm = ArmById(view_.Info().id);
-    if (arm.kinematics->Dof() == view_.Dof()) closed_form_ = arm.kinematics.get();
-  }
+  if (const Arm* arm = FindArm(view_.Info().id); arm && arm->kinematics->Dof() == view_.Dof())
+    closed_form_ = arm->kinematics.get();
 }
 
 PortStatus TwinRobot::Send(double now_s, const RobotCommand& command) {

@@ -128,8 +128,7 @@ PortStatus UrController::Cycle(double now_s) {
   }
   if (same) return PortStatus::kOk;
   sent_once_ = true;
-  std::get<JointServo>(servo_).q_rad = q_send_;
-  return inner_->Send(now_s, servo_);
+  return inner_->SendServo(now_s, q_send_);
 }
 
 void UrController::ReportMetrics(std::map<std::string, double>& metrics) const {

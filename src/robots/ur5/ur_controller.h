@@ -94,7 +94,6 @@ class UrController : public ControllerEmulation {
   long joint_limited_cycles_ = 0;
   long unreachable_ = 0;
   VecX q_send_;  // (6) the last setpoint sent
-  RobotCommand servo_ = JointServo{};  // scratch: the stream sample sent to the twin (no allocation per cycle)
   bool sent_once_ = false;
 };
 

@@ -69,8 +69,7 @@ PluginStatus JogPlugin::Update(TickContext& ctx) {
       if (ctx.events) ctx.events->Add(now, "jog_range_stop", name_, "a joint would leave its range");
     }
   }
-  std::get<JointServo>(servo_).q_rad = q_cmd_;  // a jog streams a setpoint every cycle
-  port_->Send(now, servo_);
+  port_->SendServo(now, q_cmd_);  // a jog streams a setpoint every cycle
   return PluginStatus::kContinue;
 }
 

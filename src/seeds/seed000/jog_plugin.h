@@ -41,7 +41,6 @@ class JogPlugin : public Plugin {
   VirtualRobotKinematics seen_;  // the robot as the operator sees it (fed-back theta)
   VirtualRobotKinematics cmd_;   // the controller's jog reference
   JointState state_;
-  RobotCommand servo_ = JointServo{};  // scratch: the setpoint as a joint stream sample
   VecX q_cmd_, dq_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J_;
   Mat3 R_hold_ = Mat3::Identity();  // tool orientation kept during jogs

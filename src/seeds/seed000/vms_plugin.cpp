@@ -163,8 +163,7 @@ PluginStatus VmsPlugin::Update(TickContext& ctx) {
     }
   }
   // 4. theta_d to the robot, into the follow-check history
-  std::get<JointServo>(servo_).q_rad = out.theta_d_rad;  // no allocation: same size every cycle
-  if (port_->Send(now, servo_) != PortStatus::kOk) ++state_.sends_refused;
+  if (port_->SendServo(now, out.theta_d_rad) != PortStatus::kOk) ++state_.sends_refused;
   history_[history_head_] = out.theta_d_rad;
   history_head_ = (history_head_ + 1) % history_.size();
   history_size_ = std::min(history_size_ + 1, history_.size());

@@ -100,7 +100,6 @@ class VmsPlugin : public Plugin, public OverlaySource, public ViewpointSource, p
   MasterInput input_;
   OperatorFrame frame_;
   JointState state_in_;
-  RobotCommand servo_ = JointServo{};  // scratch: theta_d as a joint stream sample
   std::vector<VecX> history_;  // ring of theta_d (capacity window / period + 1)
   size_t history_head_ = 0, history_size_ = 0;
   VmsSceneView scene_;
