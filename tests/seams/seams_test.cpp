@@ -7,10 +7,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 
 #include "common/test_support.h"
+#include "devices/operator_recording.h"
 #include "scenario/trial.h"
 #include "scenario/twin_driver.h"
 #include "twin/multi_rate_loop.h"
@@ -263,6 +265,46 @@ TEST(Feedback, TheOperatorsFeedbackIsRecordedAndAReplayComparesIt) {
   Trial changed(LoadScenario((dir / "replay.yaml").string(), other));
   const TrialResult rc = changed.Run();
   EXPECT_GT(rc.metrics.at("operator.feedback_max_abs_diff"), 1e-3);
+}
+
+// the recordings' readers: garbage, truncation and an empty file are errors naming file:line
+void ExpectReadError(const std::function<void(const std::string&)>& read, const fs::path& file, const std::string& text,
+                     const std::string& expected) {
+  std::ofstream(file) << text;
+  try {
+    read(file.string());
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find(expected), std::string::npos) << what;
+  }
+}
+
+TEST(Recordings, BadFeedbackAndOperatorFilesAreErrorsNamingTheLine) {
+  const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "seams_bad_recordings";
+  fs::create_directories(dir);
+  const auto feedback = [](const std::string& p) { ReadFeedbackCsv(p); };
+  const fs::path f = dir / "feedback.csv";
+  ExpectReadError(feedback, f, "", "no time_s header");
+  ExpectReadError(feedback, f, "stamp,a\n0,1\n", ":1: expected the time_s header");
+  ExpectReadError(feedback, f, "time_s,a,b\n0,1,2\n0.1,1\n", ":3: 2 columns, expected 3");   // truncated row
+  ExpectReadError(feedback, f, "time_s,a\n0,1\n0.1,x\n", ":3: column 2 is not a number");  // garbage
+  ExpectReadError(feedback, f, "time_s,a\n0.1,1\n0.1,2\n", ":3: time_s does not increase");
+  EXPECT_THROW(ReadFeedbackCsv((dir / "missing.csv").string()), std::runtime_error);
+  // a good one reads back exactly
+  std::ofstream(f) << "# teletwin feedback v1\ntime_s,a,b\n0,1.5,-2\n0.0071,0.25,3\n";
+  const FeedbackRecord r = ReadFeedbackCsv(f.string());
+  EXPECT_EQ(r.names, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(r.stamps_s, (std::vector<double>{0, 0.0071}));
+  EXPECT_EQ(r.values, (std::vector<double>{1.5, -2, 0.25, 3}));
+
+  const auto op = [](const std::string& p) { ReadOperatorCsv(p); };
+  const fs::path o = dir / "operator.csv";
+  ExpectReadError(op, o, "", "no operator frames");
+  ExpectReadError(op, o, "time,x\n", ":1: expected the read_s,stamp_s");
+  ExpectReadError(op, o, "read_s,stamp_s,x\n0,0,1\n", ":2: 3 columns, expected");   // truncated frame
+  ExpectReadError(op, o, "read_s,stamp_s,x\n0,abc\n", ":2: column 2 is not a number");
 }
 
 TEST(ListCommand, JsonHasEveryKindAndUnknownOptionsAreRefused) {
