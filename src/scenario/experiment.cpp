@@ -130,6 +130,33 @@ std::string WriteExperimentTables(const std::string& dir, const std::string& exp
       text += line;
     }
   }
+  // per case over every subject: the seeds' box plots are per case (medians over the successful
+  // trials; a metric's NaN, e.g. a phase never reached, is left out)
+  summary["cases"] = nlohmann::json::array();
+  text += "\n";
+  std::snprintf(line, sizeof(line), "%-8s %7s %9s %9s %12s\n", "case", "trials", "success", "failures", "median [s]");
+  text += line;
+  for (const auto& c : cases) {
+    int n = 0, ok = 0;
+    std::vector<double> times;
+    std::map<std::string, std::vector<double>> values;
+    for (const auto& r : records) {
+      if (r.case_id != c) continue;
+      ++n;
+      if (!r.success) continue;
+      ++ok;
+      times.push_back(r.time_s);
+      for (const auto& [k, v] : r.metrics)
+        if (!std::isnan(v)) values[k].push_back(v);
+    }
+    nlohmann::json row{{"case", c}, {"trials", n}, {"successes", ok}, {"failures", n - ok},
+                       {"time_median_s", JsonNumber(Median(times))}};
+    row["metrics_median"] = nlohmann::json::object();
+    for (const auto& m : metric_names) row["metrics_median"][m] = JsonNumber(values.count(m) ? Median(values[m]) : std::nan(""));
+    summary["cases"].push_back(row);
+    std::snprintf(line, sizeof(line), "%-8s %7d %9d %9d %12.2f\n", c.c_str(), n, ok, n - ok, Median(times));
+    text += line;
+  }
   fs::create_directories(dir);
   WriteFileAtomically((fs::path(dir) / "trials.csv").string(), trials);
   WriteFileAtomically((fs::path(dir) / "summary.csv").string(), csv);

@@ -61,6 +61,7 @@ void ReadCommon(YamlMap& map, ScenarioConfig& s) {
   }
   map.Number("duration_s", s.duration_s, 1e-3, 86400);
   map.Number("robot_cycle_s", s.robot_cycle_s, 1e-4, 1.0);
+  map.Number("feedback_period_s", s.feedback_period_s, 0, 1.0);
   if (auto link = map.Map("link")) {
     link->Number("delay_s", s.link.delay_s, 0, 10);
     link->Number("jitter_s", s.link.jitter_s, 0, 10);

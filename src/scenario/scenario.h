@@ -59,6 +59,8 @@ struct ScenarioConfig {
   double timestep_s = 0.001;   // physics tick
   double duration_s = 10;      // simulated time limit (termination "duration")
   double robot_cycle_s = 0.008;// the robot controller's command cycle
+  double feedback_period_s = 0;// period of the feedback to the operator end; 0: the robot cycle
+                               // (a haptic device wants it at its own rate, seed 001: 1 ms)
   std::vector<double> initial_q_deg;  // empty: the model's "home" keyframe
   LinkConfig link;
   std::string controller_mode = "point_to_point";  // `controller.mode`: point_to_point or stream

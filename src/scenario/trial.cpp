@@ -93,9 +93,11 @@ Trial::Trial(ScenarioConfig config, const Registry& reg) : config_(std::move(con
     }
   if (operator_) {
     // one frame and one feedback row per robot cycle; a faster reader grows the buffer
-    operator_->Reserve(static_cast<size_t>(c.duration_s / c.robot_cycle_s) + 16, feedback_.Size());
+    const double fastest = c.feedback_period_s > 0 ? std::min(c.feedback_period_s, c.robot_cycle_s) : c.robot_cycle_s;
+    operator_->Reserve(static_cast<size_t>(c.duration_s / fastest) + 16, feedback_.Size());
     if (!sources.empty())
-      feedback_delivery_ = std::make_unique<FeedbackDelivery>(std::move(sources), &feedback_, operator_.get(), c.robot_cycle_s);
+      feedback_delivery_ = std::make_unique<FeedbackDelivery>(std::move(sources), &feedback_, operator_.get(),
+                                                              c.feedback_period_s > 0 ? c.feedback_period_s : c.robot_cycle_s);
   }
   recorder_ = std::make_unique<TrajectoryRecorder>(m, c.trajectory_rate_hz, c.duration_s);
 
