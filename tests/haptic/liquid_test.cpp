@@ -121,18 +121,34 @@ TEST(PouringLiquid, PouringStartsOnlyPastTheRetainingTilt) {
 }
 
 TEST(PouringLiquid, AStreamAimedIntoTubeBLandsThere) {
-  // tube A tipped to 105 deg towards +y with its lowest rim point 12 mm above B's rim, 3 mm
-  // before B's axis: the stream leaves along the axis at sqrt(g H) and falls into B's opening
+  // as the simulated subject pours: tube A aligned at 70 deg towards +y with its lowest rim point
+  // 12 mm above B's rim and 5 mm before B's axis, then turned on about its rim's centre (the
+  // point tool's fixed point) at 10 deg/s to 105 deg: the stream leaves along the axis at
+  // sqrt(g H) and falls into B's 13 mm opening
   const TubeBore b = Bore(Vec3(0.35, 0.1, 0.1565), Vec3::UnitZ());
-  TubeBore a = Bore(Vec3::Zero(), Tilted(105));
-  const Vec3 low_target = b.RimCentre() + Vec3(0, -0.003, 0.012);
-  a.bottom_m += low_target - a.LowestRimPoint();
+  const Vec3 low_target = b.RimCentre() + Vec3(0, -0.005, 0.012);
+  TubeBore aligned = Bore(Vec3::Zero(), Tilted(70));
+  aligned.bottom_m += low_target - aligned.LowestRimPoint();
+  const Vec3 rim = aligned.RimCentre();
   PouringLiquid liquid(LiquidConfig{});
-  for (int i = 0; i < 20000; ++i) liquid.Step(1e-3, a, Vec3::Zero(), b);
+  for (int i = 0; i < 20000; ++i) {
+    TubeBore a = Bore(Vec3::Zero(), Tilted(std::min(105.0, 70.0 + 10.0 * i * 1e-3)));
+    a.bottom_m += rim - a.RimCentre();
+    liquid.Step(1e-3, a, Vec3::Zero(), b);
+  }
   liquid.Settle(1e-3, b);
   EXPECT_GT(liquid.VolumeB(), 10e-6);
   EXPECT_NEAR(liquid.VolumeA() + liquid.VolumeB() + liquid.VolumeSpilled(), 11e-6, 1e-18);
   EXPECT_GT(liquid.Crossings(), 100);
+  // the same pour 15 mm further back spills most of it (the stream misses the opening)
+  PouringLiquid miss(LiquidConfig{});
+  for (int i = 0; i < 20000; ++i) {
+    TubeBore a = Bore(Vec3::Zero(), Tilted(std::min(105.0, 70.0 + 10.0 * i * 1e-3)));
+    a.bottom_m += rim + Vec3(0, -0.015, 0) - a.RimCentre();
+    miss.Step(1e-3, a, Vec3::Zero(), b);
+  }
+  miss.Settle(1e-3, b);
+  EXPECT_GT(miss.VolumeSpilled(), 5e-6);
 }
 
 TEST(PouringLiquid, WeirRateFollowsTheHead) {

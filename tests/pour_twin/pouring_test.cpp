@@ -44,7 +44,8 @@ int CountEvents(const TrialResult& r, const std::string& kind, const std::string
 
 TEST(PouringTwin, TheGripperLiftsTubeABByFrictionAndAnUprightTubeSpillsNothingFor10s) {
   Trial t(LoadScenario("scenarios/pouring_S-A.yaml", Scripted(kGraspAndLift, 16)));
-  ASSERT_EQ(t.Model()->neq, 0) << "no weld or other equality holds the tube";
+  // no weld or connect holds the tube (the one equality is the fingers' coupling)
+  for (int i = 0; i < t.Model()->neq; ++i) EXPECT_EQ(t.Model()->eq_type[i], mjEQ_JOINT) << i;
   const double z0 = TubeAHeight(t);
   const TrialResult r = t.Run();
   EXPECT_TRUE(r.success) << Why(r);

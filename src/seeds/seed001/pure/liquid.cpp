@@ -32,8 +32,13 @@ double VolumeBelow(const TubeBore& bore, double h, int slices) {
     const double s = (i + 0.5) * ds;
     const double cz = bore.bottom_m.z() + s * bore.axis.z();
     double area;
-    if (sin_t * r < 1e-12) area = h >= cz ? M_PI * r * r : 0.0;  // upright slice: all or nothing
-    else area = DiscSegmentArea(r, (h - cz) / (r * sin_t));
+    if (sin_t * r < 1e-9) {
+      // upright (or inverted): the part of the slice's height below h, exactly
+      const double z0 = cz - 0.5 * ds * std::abs(bore.axis.z()), z1 = cz + 0.5 * ds * std::abs(bore.axis.z());
+      area = M_PI * r * r * std::clamp((h - z0) / (z1 - z0), 0.0, 1.0);
+    } else {
+      area = DiscSegmentArea(r, (h - cz) / (r * sin_t));
+    }
     v += area * ds;
   }
   return v;
