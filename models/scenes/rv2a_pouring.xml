@@ -14,6 +14,8 @@
          length 113.5 mm (the liquid model's cylinder).
        - a tube in its hole rests on the hole's bottom (the table), so its lip is 45 mm above the
          rack: z = 0.27 m. Tube A's lip is the frame `tubeA_lip`.
+     Friction (MuJoCo takes the larger of two geoms' coefficients): glass 0.3, the rack 0.3, the
+     gripper's rubber pads 1.5 (rv2a.xml): estimates of glass on plastic and on rubber.
      Tube A's mass: 12 g of glass (an estimate for a 15 mm test tube); the liquid (1 g/mL) is added
      as a force by the liquid model. -->
 <mujoco model="rv2a_pouring">
@@ -38,7 +40,7 @@
 
   <default>
     <default class="rack">
-      <geom type="box" material="rack" condim="3" friction="0.4 0.005 0.0001"/>
+      <geom type="box" material="rack" condim="3" friction="0.3 0.005 0.0001"/>
     </default>
   </default>
 
@@ -73,7 +75,7 @@
     <body name="tubeA" pos="0.35 -0.10 0.15">
       <freejoint name="tubeA"/>
       <geom name="tubeA_glass" type="capsule" fromto="0 0 0.0075 0 0 0.1125" size="0.0075" material="glass"
-            mass="0.012" condim="4" friction="0.9 0.02 0.001" solimp="0.99 0.9999 0.0005" solref="0.002 1"/>
+            mass="0.012" condim="4" friction="0.3 0.005 0.0001" solimp="0.99 0.9999 0.0005" solref="0.002 1"/>
       <site name="tubeA_lip" pos="0 0 0.12" size="0.002" rgba="1 0 0 1"/>
     </body>
   </worldbody>

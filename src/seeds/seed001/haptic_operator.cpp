@@ -25,6 +25,7 @@ HapticSubject DrawHapticSubject(uint64_t subject_seed, int subject) {
   s.wrist_compensation = s.experienced ? r.Uniform(0.85, 0.95) : r.Uniform(0.7, 0.85);
   s.pour_lead_m = r.Normal(0.005, 0.0015);
   s.pour_rate_deg_s = s.experienced ? r.Uniform(8, 12) : r.Uniform(6, 18);
+  s.pour_flow_ml_s = r.Uniform(1.5, 3.0);
   return s;
 }
 
@@ -185,12 +186,9 @@ void HapticOperatorModel::Advance(double t) {
       if (s.act == Act::kMove) PlanMove(t, s);
       if (s.act == Act::kPress) buttons_ |= s.button;
       if (s.act == Act::kPourWait) {
-        // the pour: the wrist turns on slowly at the subject's pouring rate while the eyes watch
-        // the stream
         pour_started_ = t;
         dry_since_ = -1;
-        PlanTilt(t, s.tilt_rad, std::abs(s.tilt_rad - TiltAt(t)) / (c_.subject.pour_rate_deg_s * M_PI / 180));
-        look_at_ = t + c_.subject.reaction_s;
+        look_at_ = t;
       }
     }
     bool finished = false;
@@ -218,22 +216,31 @@ void HapticOperatorModel::Advance(double t) {
         }
         break;
       case Act::kPourWait: {
-        // hold until the tube is seen empty (or stops running), correcting where the stream lands
-        // dry: nothing seen running once the wrist has turned all the way
-        const bool turned = t >= tilt_t0_ + tilt_T_;
+        // the pour, regulated by eye: each look, the wrist turns on (at the subject's rate) while
+        // the stream seen is below the flow the subject wants and holds while it is above; the
+        // lip moves where the stream is seen to miss tube B's opening; done when tube A is seen
+        // empty, or turned all the way and dry for 1 s
+        const double tilt_now = TiltAt(t);
+        const bool turned = tilt_now >= s.tilt_rad - 1e-3;
         const bool dry = turned && seen_outflow_ < 0.02;
         if (dry && dry_since_ < 0) dry_since_ = t;
         if (!dry) dry_since_ = -1;
         if ((seen_volume_a_ < c_.empty_ml) || (dry_since_ >= 0 && t - dry_since_ > 1.0) || t - pour_started_ > s.duration_s) {
           finished = true;
         } else if (t >= look_at_) {
+          const HapticSubject& h = c_.subject;
+          double next_look = t + h.reaction_s;
           const Vec3 off(seen_stream_.x(), seen_stream_.y(), 0);
           if (off.norm() > 0.6 * c_.layout.bore_radius_m && seen_outflow_ > 0.02) {
-            look_at_ = t + PlanPosition(t, seen_tip_S_ - off, s.tol_m) + c_.subject.reaction_s;
+            next_look = t + PlanPosition(t, seen_tip_S_ - off, s.tol_m) + h.reaction_s;
             ++total_corrections_;
-          } else {
-            look_at_ = t + c_.subject.reaction_s;
           }
+          const double omega = h.pour_rate_deg_s * M_PI / 180;
+          if (seen_outflow_ < h.pour_flow_ml_s && !turned)
+            PlanTilt(t, std::min(s.tilt_rad, tilt_now + omega * (next_look - t)), next_look - t);
+          else
+            PlanTilt(t, tilt_now, 1e-3);  // hold
+          look_at_ = next_look;
         }
         break;
       }

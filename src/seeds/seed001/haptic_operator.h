@@ -44,6 +44,7 @@ struct HapticSubject {
   double wrist_radius_m = 0.03;   // the stylus' gimbal to the centre its grip turns about (fingers and wrist), an estimate
   double pour_lead_m = 0.005;     // the lip's lowest point held this far before tube B's axis (towards A)
   double pour_rate_deg_s = 10;    // how fast the wrist turns on while pouring (watching the stream)
+  double pour_flow_ml_s = 2;      // the stream the subject aims for (turns on below it, holds above)
 };
 
 // subject s (0-based) of a seeded population; subjects 0 and 1 are the experienced ones

@@ -182,6 +182,7 @@ std::unique_ptr<OperatorDevice> MakeHapticOperator(const OperatorContext& oc) {
   op.Number("wrist_radius_m", h.wrist_radius_m, 0, 0.5);
   op.Number("pour_lead_m", h.pour_lead_m, -0.05, 0.05);
   op.Number("pour_rate_deg_s", h.pour_rate_deg_s, 0.1, 360);
+  op.Number("pour_flow_ml_s", h.pour_flow_ml_s, 0.01, 100);
   op.Number("start_delay_s", c.start_delay_s, 0, 60);
   op.Number("lift_m", c.lift_m, 0.01, 0.5);
   op.Number("pour_height_m", c.pour_height_m, 0, 0.2);
