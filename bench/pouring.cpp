@@ -47,6 +47,7 @@ void BM_HapticTick(benchmark::State& state) {
   ForceSaturator sat(3.3);
   double t = 0;
   long n = 0;
+  const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
     t += 1e-3;
     const Vec3 P_M(0.02 * std::sin(t), 0.001 * std::sin(7 * t), 0.02 * std::cos(t));
@@ -57,9 +58,9 @@ void BM_HapticTick(benchmark::State& state) {
     benchmark::DoNotOptimize(f);
     ++n;
   }
-  state.counters["ns_per_tick"] = benchmark::Counter(static_cast<double>(n) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["budget_ratio"] =
-      benchmark::Counter(static_cast<double>(n) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  const double per_tick_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / static_cast<double>(n);
+  state.counters["ns_per_tick"] = per_tick_s * 1e9;
+  state.counters["budget_ratio_1ms"] = per_tick_s / 1e-3;
 }
 BENCHMARK(BM_HapticTick);
 

@@ -26,3 +26,9 @@ checks:
   pour.volume_b_ml: {min: 10}   # section 4: success is at least 10 of the 11 mL in tube B
 log:
   trajectory_rate_hz: 50
+default: true             # `teletwin suite` runs and renders this trial
+video:
+  in_suite: true
+  cameras: [pouring]      # models/scenes/rv2a_pouring.xml: the rack and both tubes from the front
+  size: [640, 480]
+  fps: 30

@@ -9,7 +9,12 @@
 
 #include <mujoco/mujoco.h>
 
+#include <tuple>
+
+#include "plugins/overlay_source.h"
+#include "robots/arm.h"
 #include "scenario/trial.h"
+#include "scenario/yaml_reader.h"
 #include "seeds/seed001/haptic_linkage.h"
 
 namespace teletwin {
@@ -131,6 +136,48 @@ TEST(PouringTwin, TheSimulatedSubjectPoursInEveryModeAndTheVolumesAddUp) {
     EXPECT_GT(r.metrics.at("pour.path_length_m"), 0.5);
     EXPECT_EQ(r.metrics.count("pour.force_saturations"), 1u);
   }
+}
+
+}  // namespace
+}  // namespace teletwin
+
+namespace teletwin {
+namespace {
+
+TEST(PouringTwin, Table1InConfigIsTheTwinsRv2aWithJ2Converted) {
+  // config/seed001.yaml keeps Table 1 in the seed's own J2 sign; the twin's J2 is seed 000's
+  // (-45..+135 deg), so seed 001's -135..+45 is -J2: the twin's ranges at the edges
+  const YAML::Node y = LoadYamlFile(DataPath("config/seed001.yaml"));
+  const Arm& arm = ArmById("rv2a");
+  for (int j = 0; j < 6; ++j) {
+    double lo = y["table1"]["range_deg"][j][0].as<double>(), hi = y["table1"]["range_deg"][j][1].as<double>();
+    if (j == 1) std::tie(lo, hi) = std::make_pair(-hi, -lo);
+    EXPECT_NEAR(lo, arm.spec.limits.lower_rad[j] * 180 / M_PI, 1e-9) << j;
+    EXPECT_NEAR(hi, arm.spec.limits.upper_rad[j] * 180 / M_PI, 1e-9) << j;
+    EXPECT_NEAR(y["table1"]["speed_deg_s"][j].as<double>(), arm.spec.limits.max_speed_rad_s[j] * 180 / M_PI, 1e-9) << j;
+  }
+}
+
+TEST(PouringTwin, OverlaysShowTheToolSpringForceAndVolumes) {
+  // after the grasp and phase 1 in S-A: the line tool (a cylinder and its direction arrow), the
+  // spring (a capsule), the device tip; the monitor's liquid column and volume text
+  Trial t(LoadScenario("scenarios/pouring_S-A.yaml", Scripted(kGraspAndLift, 4)));
+  ASSERT_TRUE(t.Run().success);
+  render::OverlayList o;
+  for (Plugin* p : t.Plugins())
+    if (auto* s = dynamic_cast<OverlaySource*>(p)) s->AddOverlays(o);
+  int cylinders = 0, capsules = 0;
+  for (const auto& s : o.segments) {
+    cylinders += s.shape == render::OverlaySegment::Shape::kCylinder;
+    capsules += s.shape == render::OverlaySegment::Shape::kCapsule;
+  }
+  EXPECT_GE(cylinders, 2);  // the line tool, the liquid in tube A
+  EXPECT_GE(capsules, 1);   // the spring
+  EXPECT_GE(o.arrows.size(), 1u);  // the line's direction (and the force, when not zero)
+  std::string text;
+  for (const auto& x : o.texts) text += x.text + x.text2;
+  EXPECT_NE(text.find("line"), std::string::npos) << text;
+  EXPECT_NE(text.find("11.00 mL"), std::string::npos) << text;
 }
 
 }  // namespace
