@@ -126,7 +126,10 @@ TEST(OperatorSeam, BadKeyframesAreClearErrors) {
     Trial t(LoadScenario(f.string()));
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("'telepathy' is not one of: none, replay, scripted"), std::string::npos) << e.what();
+    // the list names every registered model (the seed modules add theirs)
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'telepathy' is not one of: none, "), std::string::npos) << what;
+    for (const char* m : {"replay", "scripted"}) EXPECT_NE(what.find(m), std::string::npos) << what;
   }
 }
 
