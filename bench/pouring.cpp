@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "scenario/trial.h"
+#include "trial_timing.h"
 #include "seeds/seed001/pure/liquid.h"
 #include "seeds/seed001/pure/virtual_linkage.h"
 #include "seeds/seed001/pure/virtual_tool.h"
@@ -78,19 +79,7 @@ void BM_LiquidStepPouring(benchmark::State& state) {
 }
 BENCHMARK(BM_LiquidStepPouring);
 
-void BM_PouringTrialRealTimeFactor(benchmark::State& state) {
-  double sim = 0, wall = 0, ticks = 0;
-  for (auto _ : state) {
-    Trial t(LoadScenario(kScenario));
-    const auto t0 = std::chrono::steady_clock::now();
-    const TrialResult r = t.Run();
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    sim += r.outcome.time_s;
-    ticks += static_cast<double>(r.outcome.ticks);
-  }
-  state.counters["real_time_factor"] = sim / wall;
-  if (g_bare_step_s > 0) state.counters["ratio_to_bare_mj_step"] = (wall / ticks) / g_bare_step_s;
-}
+void BM_PouringTrialRealTimeFactor(benchmark::State& state) { bench::TrialRealTimeFactor(state, kScenario, g_bare_step_s); }
 BENCHMARK(BM_PouringTrialRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "robots/ur5/movel.h"
 #include "seeds/seed003/pure/pose_delta_mapping.h"
 #include "scenario/trial.h"
+#include "trial_timing.h"
 
 namespace {
 using namespace teletwin;
@@ -43,17 +44,7 @@ void BM_MappingPlusMovelIkCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_MappingPlusMovelIkCycle);
 
-void BM_TaskATrialRealTimeFactor(benchmark::State& state) {
-  double sim = 0, wall = 0;
-  for (auto _ : state) {
-    Trial t(LoadScenario(kScenario));
-    const auto t0 = std::chrono::steady_clock::now();
-    const TrialResult r = t.Run();
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    sim += r.outcome.time_s;
-  }
-  state.counters["real_time_factor"] = sim / wall;
-}
+void BM_TaskATrialRealTimeFactor(benchmark::State& state) { bench::TrialRealTimeFactor(state, kScenario); }
 BENCHMARK(BM_TaskATrialRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

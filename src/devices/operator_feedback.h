@@ -117,6 +117,12 @@ class ViewChannels {
     return {std::move(name), 3, [m](const View& v, double* x) { Eigen::Map<Vec3>{x} = v.*m; },
             [m](View& v, const double* x) { v.*m = Eigen::Map<const Vec3>(x); }};
   }
+  // a 3x3 matrix as 9 numbers, row-major (`name.00` .. `name.22`)
+  static Field Matrix(std::string name, Mat3 View::*m) {
+    using RowMajor = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+    return {std::move(name), 9, [m](const View& v, double* x) { Eigen::Map<RowMajor>{x} = v.*m; },
+            [m](View& v, const double* x) { v.*m = Eigen::Map<const RowMajor>(x); }};
+  }
 
  private:
   static std::string ChannelName(const Field& f, int k) {

@@ -10,6 +10,7 @@
 
 #include "core/random.h"
 #include "core/atomic_file.h"
+#include "scenario/trial.h"
 #include "teletwin_version.h"
 
 namespace teletwin {
@@ -30,6 +31,25 @@ double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void RunExperimentTrial(const std::string& file, const ExperimentOptions& options, const std::vector<std::string>& sets,
+                        const Registry& registry, const std::string& time_metric, const std::vector<std::string>& keep,
+                        TrialRecord& r) {
+  std::vector<std::string> all = options.overrides;
+  all.insert(all.end(), sets.begin(), sets.end());
+  Trial trial(LoadScenario(file, all), registry);
+  const TrialResult res = trial.Run();
+  r.success = res.success;
+  r.failure = res.failure;
+  const auto t = res.metrics.find(time_metric);
+  r.time_s = t == res.metrics.end() ? std::numeric_limits<double>::quiet_NaN() : t->second;
+  for (const auto& [k, v] : res.metrics)
+    for (const std::string& want : keep)
+      if (want.back() == '.' ? k.rfind(want, 0) == 0 : k == want) {
+        r.metrics[k] = v;
+        break;
+      }
 }
 
 namespace {

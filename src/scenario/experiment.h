@@ -46,6 +46,14 @@ struct ExperimentInfo {
 
 // experiments are registered in the Registry (scenario/registry.h) by their seed modules
 
+// runs one trial of an experiment: the scenario `file` with the experiment's --set overrides and
+// the trial's own `sets` after them (its seed, subject keys); fills r.success, r.failure, r.time_s
+// (the metric `time_metric`, NaN when the trial did not report it) and r.metrics with every metric
+// named in `keep`, where an entry ending in '.' keeps every metric with that prefix
+void RunExperimentTrial(const std::string& file, const ExperimentOptions& options, const std::vector<std::string>& sets,
+                        const Registry& registry, const std::string& time_metric, const std::vector<std::string>& keep,
+                        TrialRecord& r);
+
 // the seed of one trial, from the experiment seed and its coordinates
 uint64_t TrialSeed(uint64_t seed, const std::string& case_id, int subject, int trial);
 

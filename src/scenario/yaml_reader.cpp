@@ -241,4 +241,22 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource* 
   if (source) source->overridden.insert(key);
 }
 
+void ReadRotationRows(YamlMap& map, const std::string& key, Mat3& R) {
+  const YAML::Node rows = map.Raw(key);
+  if (!rows.IsDefined()) return;
+  if (!rows.IsSequence() || rows.size() != 3) map.Fail(key, "expected 3 rows of 3 numbers, got '" + NodeText(rows) + "'");
+  Mat3 M;
+  for (int i = 0; i < 3; ++i) {
+    YAML::Node holder;
+    holder["row"] = rows[i];
+    YamlMap row(holder, map.Source(), map.Key(key) + "." + std::to_string(i));
+    std::vector<double> v;
+    row.Numbers("row", v, 3, -1, 1);
+    for (int j = 0; j < 3; ++j) M(i, j) = v[static_cast<size_t>(j)];
+  }
+  if (!(M * M.transpose()).isIdentity(1e-9) || M.determinant() < 0)
+    map.Fail(key, "is not a rotation matrix (orthonormal, determinant +1)");
+  R = M;
+}
+
 }  // namespace teletwin

@@ -10,6 +10,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/types.h"
+
 namespace teletwin {
 
 // a scenario or config error a user can act on
@@ -65,6 +67,11 @@ class YamlMap {
 std::string NodeWhere(const YAML::Node& node, const YamlSource* source, const std::string& full_key);
 // a scalar's text, or a flow-style rendering of a non-scalar, for messages
 std::string NodeText(const YAML::Node& node);
+
+// reads `key` of `map` as a rotation matrix written as 3 rows of 3 numbers (the key consumed, `R`
+// unchanged when absent); throws naming the row for a bad row, and the key when the rows are not
+// orthonormal with determinant +1 (within 1e-9)
+void ReadRotationRows(YamlMap& map, const std::string& key, Mat3& R);
 
 // loads a YAML file; a syntax error names the file, the line and the column
 YAML::Node LoadYamlFile(const std::string& path);

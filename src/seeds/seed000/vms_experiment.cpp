@@ -38,7 +38,7 @@ TrialRecord RunVmsPositioningTrial(const std::string& case_id, int subject, int 
   r.subject = subject;
   r.trial = attempt;
   r.seed = TrialSeed(o.seed, case_id, subject, attempt);
-  std::vector<std::string> sets = o.overrides;
+  std::vector<std::string> sets;
   sets.push_back("seed=" + std::to_string(r.seed));
   sets.push_back(prefix + "subject=" + std::to_string(subject));
   sets.push_back(prefix + "subject_seed=" + std::to_string(o.seed));
@@ -49,15 +49,8 @@ TrialRecord RunVmsPositioningTrial(const std::string& case_id, int subject, int 
     std::snprintf(margin, sizeof margin, "%.17g", hp.obstacle_margin_m + kMarginPerFailureM * failures_before);
     sets.push_back(prefix + "clearance_m=" + margin);
   }
-  ScenarioConfig config = LoadScenario(file, sets);
-  Trial trial(std::move(config), registry);
-  const TrialResult res = trial.Run();
-  r.success = res.success;
-  r.failure = res.failure;
-  auto it = res.metrics.find("task.task_time_s");
-  r.time_s = it != res.metrics.end() ? it->second : 0.0;
-  for (const char* k : {"task.contacts", "task.targets_reached", "sim.time_s", "robot.max_speed_ratio", "link.commands_lost"})
-    if (auto m = res.metrics.find(k); m != res.metrics.end()) r.metrics[k] = m->second;
+  RunExperimentTrial(file, o, sets, registry, "task.task_time_s",
+                     {"task.contacts", "task.targets_reached", "sim.time_s", "robot.max_speed_ratio", "link.commands_lost"}, r);
   return r;
 }
 

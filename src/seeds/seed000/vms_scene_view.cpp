@@ -11,8 +11,7 @@ VmsSceneChannels MakeVmsSceneChannels() {
       C::Vector("vms.tcp_measured", &VmsSceneView::p_World_tcp_measured_m),
       C::Vector("vms.v_tcp_virtual", &VmsSceneView::v_World_tcp_virtual_m_s),
       C::Number("vms.hand_scale", &VmsSceneView::hand_scale),
-      {"vms.R_world_view", 9, [](const VmsSceneView& v, double* x) { Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{x} = v.R_World_View; },
-       [](VmsSceneView& v, const double* x) { v.R_World_View = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(x); }},
+      C::Matrix("vms.R_world_view", &VmsSceneView::R_World_View),
   };
   for (int h = 0; h < 2; ++h) {
     const std::string side = h == 0 ? "left" : "right";

@@ -24,6 +24,7 @@ HapticLinkage::HapticLinkage(std::string name, HapticLinkageConfig config, const
       events_(events),
       proxy_(config_.haptic.ntp_step_m, config_.haptic.max_ntp_steps_per_tick),
       saturator_(config_.haptic.max_force_N),
+      channels_(MakeHapticChannels()),
       phase_start_s_(haptic::kPourPhases + 2, std::nan("")),
       phase_path_m_(haptic::kPourPhases + 2, 0.0) {
   haptic::ValidateConfig(config_.haptic);
@@ -190,31 +191,21 @@ void HapticLinkage::ReportMetrics(std::map<std::string, double>& m) const {
   }
 }
 
-void HapticLinkage::DeclareFeedback(OperatorFeedback& fb) {
-  fb_force_ = fb.Declare3(kFeedbackForce);
-  fb_tip_ = fb.Declare3("haptic.robot_tip");
-  fb_axis_ = fb.Declare3("haptic.robot_axis");
-  fb_phase_ = fb.Declare("haptic.phase");
-  fb_halted_ = fb.Declare("haptic.halted");
-  fb_grip_ = fb.Declare("haptic.gripper_closed");
-  fb_k_ = fb.Declare("mapping.k");
-  fb_R_ = fb.Declare("mapping.R.00");
-  for (int i = 1; i < 9; ++i) fb.Declare("mapping.R." + std::to_string(i / 3) + std::to_string(i % 3));
-  fb_CM_ = fb.Declare3("mapping.C_M");
-  fb_CS_ = fb.Declare3("mapping.C_S");
-}
+void HapticLinkage::DeclareFeedback(OperatorFeedback& fb) { channels_.Declare(fb); }
 
 void HapticLinkage::PublishFeedback(double, OperatorFeedback& fb) const {
-  fb.Set3(fb_force_, force_);
-  fb.Set3(fb_tip_, P_r_S_);
-  fb.Set3(fb_axis_, axis_S_);
-  fb.Set(fb_phase_, phase_);
-  fb.Set(fb_halted_, halted_ ? 1 : 0);
-  fb.Set(fb_grip_, gripper_closed_ ? 1 : 0);
-  fb.Set(fb_k_, config_.mapping.k);
-  for (int i = 0; i < 9; ++i) fb.Set(fb_R_ + i, config_.mapping.R_Slave_Master(i / 3, i % 3));
-  fb.Set3(fb_CM_, config_.mapping.p_Master_center_m);
-  fb.Set3(fb_CS_, config_.mapping.p_Slave_center_m);
+  HapticView v;
+  v.force_N = force_;
+  v.robot_tip_m = P_r_S_;
+  v.robot_axis = axis_S_;
+  v.phase = phase_;
+  v.halted = halted_;
+  v.gripper_closed = gripper_closed_;
+  v.k = config_.mapping.k;
+  v.R_Slave_Master = config_.mapping.R_Slave_Master;
+  v.C_M_m = config_.mapping.p_Master_center_m;
+  v.C_S_m = config_.mapping.p_Slave_center_m;
+  channels_.Write(v, fb);
 }
 
 void HapticLinkage::AddOverlays(render::OverlayList& o) const {

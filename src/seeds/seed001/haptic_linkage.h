@@ -24,6 +24,7 @@
 #include "plugins/overlay_source.h"
 #include "robots/arm.h"
 #include "robots/robot_port.h"
+#include "seeds/seed001/pour_views.h"
 #include "seeds/seed001/pure/haptic_config.h"
 #include "seeds/seed001/pure/pour_phases.h"
 #include "seeds/seed001/pure/virtual_linkage.h"
@@ -61,10 +62,8 @@ class HapticLinkage : public Plugin, public FeedbackSource, public OverlaySource
   PluginStatus Update(TickContext& ctx) override;
   void ReportMetrics(std::map<std::string, double>& metrics) const override;
 
-  // channels: force (device frame, N); haptic.robot_tip (the controlled point the display shows,
-  // robot frame), haptic.robot_axis (its tool axis), haptic.phase, haptic.halted,
-  // haptic.gripper_closed; mapping.k, mapping.R (row-major), mapping.C_M, mapping.C_S (the
-  // mapping a practised operator knows)
+  // the channels of HapticView (pour_views.h): force (device frame, N), the display's robot point
+  // and axis, the phase, a halt, the gripper, and the mapping a practised operator knows
   void DeclareFeedback(OperatorFeedback& feedback) override;
   void PublishFeedback(double now_s, OperatorFeedback& feedback) const override;
   void AddOverlays(render::OverlayList& overlays) const override;
@@ -114,8 +113,7 @@ class HapticLinkage : public Plugin, public FeedbackSource, public OverlaySource
   double path_m_ = 0;
   bool have_prev_tip_ = false;
   Vec3 prev_tip_ = Vec3::Zero();
-  int fb_force_ = -1, fb_tip_ = -1, fb_axis_ = -1, fb_phase_ = -1, fb_halted_ = -1, fb_grip_ = -1;
-  int fb_k_ = -1, fb_R_ = -1, fb_CM_ = -1, fb_CS_ = -1;
+  HapticChannels channels_;
 };
 
 }  // namespace teletwin

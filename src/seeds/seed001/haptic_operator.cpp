@@ -29,7 +29,8 @@ HapticSubject DrawHapticSubject(uint64_t subject_seed, int subject) {
   return s;
 }
 
-HapticOperatorModel::HapticOperatorModel(HapticOperatorConfig config) : c_(std::move(config)), rng_(c_.trial_seed, "seed001.operator") {
+HapticOperatorModel::HapticOperatorModel(HapticOperatorConfig config)
+    : c_(std::move(config)), rng_(c_.trial_seed, "seed001.operator"), haptic_channels_(MakeHapticChannels()), pour_channels_(MakePourChannels()) {
   const HapticSubject& s = c_.subject;
   if (!(s.hand_mass_kg > 0) || !(s.hand_stiffness_N_m > 0) || !(s.damping_ratio >= 0) || !(c_.substep_s > 0) ||
       !(c_.visual_rate_hz > 0) || c_.max_corrections < 0)
@@ -77,7 +78,7 @@ Mat3 HapticOperatorModel::StylusRotation(double tilt) const {
   // (R_M = R^T Q R for R_S0 = the start orientation, decision D1)
   const Vec3 axis_S = Vec3::UnitZ().cross(pour_dir_).normalized();
   const Mat3 Q = Eigen::AngleAxisd(tilt, axis_S).toRotationMatrix();
-  return R_.transpose() * Q * R_;
+  return seen_.R_Slave_Master.transpose() * Q * seen_.R_Slave_Master;
 }
 
 Vec3 HapticOperatorModel::PourRimCentre(double tilt) const {
@@ -92,33 +93,20 @@ Vec3 HapticOperatorModel::PourRimCentre(double tilt) const {
 
 DeviceStatus HapticOperatorModel::Feedback(double now_s, const OperatorFeedback& fb) {
   if (!bound_) {
-    fb_force_ = fb.Find3(kFeedbackForce);
-    fb_tip_ = fb.Find3("haptic.robot_tip");
-    fb_axis_ = fb.Find3("haptic.robot_axis");
-    fb_va_ = fb.Find("pour.volume_a_ml");
-    fb_out_ = fb.Find("pour.outflow_ml_s");
-    fb_stream_ = fb.Find3("pour.stream_offset");
-    fb_k_ = fb.Find("mapping.k");
-    fb_R_ = fb.Find("mapping.R.00");
-    if (fb_tip_ < 0 || fb_k_ < 0 || fb_R_ < 0)
-      throw std::runtime_error("haptic operator: the feedback carries no haptic.robot_tip / mapping.* (plugin haptic_linkage)");
-    k_ = fb.Get(fb_k_);
-    if (const int cm = fb.Find3("mapping.C_M"); cm >= 0) C_M_ = fb.Get3(cm);
-    if (const int cs = fb.Find3("mapping.C_S"); cs >= 0) C_S_ = fb.Get3(cs);
-    for (int i = 0; i < 9; ++i) R_(i / 3, i % 3) = fb.Get(fb_R_ + i);
+    if (!haptic_channels_.Bind(fb))
+      throw std::runtime_error("haptic operator: the feedback carries no force / haptic.* / mapping.* (plugin haptic_linkage)");
+    have_pour_view_ = pour_channels_.Bind(fb);
     bound_ = true;
   }
-  // the device renders the force at every haptic tick
-  if (fb_force_ >= 0) force_M_ = fb.Get3(fb_force_);
+  // the device renders the force at every haptic tick; the display is seen at the visual rate
+  HapticView h;
+  haptic_channels_.Read(fb, h);
+  force_M_ = h.force_N;
   max_force_felt_ = std::max(max_force_felt_, force_M_.norm());
-  // the display, at the visual rate
   if (!have_view_ || now_s + 1e-12 >= next_look_s_) {
     next_look_s_ = (have_view_ ? next_look_s_ : now_s) + 1.0 / c_.visual_rate_hz;
-    seen_tip_S_ = fb.Get3(fb_tip_);
-    if (fb_axis_ >= 0) seen_axis_S_ = fb.Get3(fb_axis_);
-    if (fb_va_ >= 0) seen_volume_a_ = fb.Get(fb_va_);
-    if (fb_out_ >= 0) seen_outflow_ = fb.Get(fb_out_);
-    if (fb_stream_ >= 0) seen_stream_ = fb.Get3(fb_stream_);
+    seen_ = h;
+    if (have_pour_view_) pour_channels_.Read(fb, seen_pour_);
     have_view_ = true;
   }
   return DeviceStatus::kOk;
@@ -141,8 +129,8 @@ void HapticOperatorModel::PlanTilt(double t, double tilt_rad, double duration_s)
 double HapticOperatorModel::PlanPosition(double t, const Vec3& target_S, double tol_m) {
   // the seen error, aimed with a visual error, mapped into the device by the practised mapping
   const Vec3 aim = target_S + c_.subject.aim_sigma_m * Vec3(rng_.Normal(), rng_.Normal(), rng_.Normal());
-  const Vec3 err_S = aim - seen_tip_S_;
-  const Vec3 dx_M = ToDevice(err_S) / k_;
+  const Vec3 err_S = aim - seen_.robot_tip_m;
+  const Vec3 dx_M = ToDevice(err_S) / seen_.k;
   // from where the equilibrium is now (a correction may start before the last movement ended)
   eq_from_ = eq_from_ + (eq_to_ - eq_from_) * PositionFraction(t);
   eq_to_ = eq_from_ + dx_M;
@@ -180,7 +168,7 @@ void HapticOperatorModel::Advance(double t) {
       if (s.rise) {
         // straight up to the carrying height before turning back (the tube turns about its lip,
         // so its bottom swings down by its length: it must clear tube B and the rack)
-        script_[step_].target_S = Vec3(seen_tip_S_.x(), seen_tip_S_.y(), c_.layout.tube_b_lip_m.z() + c_.lift_m);
+        script_[step_].target_S = Vec3(seen_.robot_tip_m.x(), seen_.robot_tip_m.y(), c_.layout.tube_b_lip_m.z() + c_.lift_m);
         script_[step_].rise = false;
       }
       if (s.act == Act::kMove) PlanMove(t, s);
@@ -203,8 +191,8 @@ void HapticOperatorModel::Advance(double t) {
       case Act::kMove:
         if (t >= look_at_) {
           const Vec3 target = s.pour_target ? PourRimCentre(s.tilt_rad) : s.target_S;
-          const double tilt_seen = std::acos(std::clamp(-seen_axis_S_.z(), -1.0, 1.0));
-          const bool pos_ok = (target - seen_tip_S_).norm() <= s.tol_m;
+          const double tilt_seen = std::acos(std::clamp(-seen_.robot_axis.z(), -1.0, 1.0));
+          const bool pos_ok = (target - seen_.robot_tip_m).norm() <= s.tol_m;
           const bool tilt_ok = std::abs(tilt_seen - s.tilt_rad) <= c_.tol_tilt_deg * M_PI / 180;
           if ((pos_ok && tilt_ok) || corrections_ >= c_.max_corrections) {
             finished = true;
@@ -222,21 +210,21 @@ void HapticOperatorModel::Advance(double t) {
         // empty, or turned all the way and dry for 1 s
         const double tilt_now = TiltAt(t);
         const bool turned = tilt_now >= s.tilt_rad - 1e-3;
-        const bool dry = turned && seen_outflow_ < 0.02;
+        const bool dry = turned && seen_pour_.outflow_ml_s < 0.02;
         if (dry && dry_since_ < 0) dry_since_ = t;
         if (!dry) dry_since_ = -1;
-        if ((seen_volume_a_ < c_.empty_ml) || (dry_since_ >= 0 && t - dry_since_ > 1.0) || t - pour_started_ > s.duration_s) {
+        if ((seen_pour_.volume_a_ml < c_.empty_ml) || (dry_since_ >= 0 && t - dry_since_ > 1.0) || t - pour_started_ > s.duration_s) {
           finished = true;
         } else if (t >= look_at_) {
           const HapticSubject& h = c_.subject;
           double next_look = t + h.reaction_s;
-          const Vec3 off(seen_stream_.x(), seen_stream_.y(), 0);
-          if (off.norm() > 0.6 * c_.layout.bore_radius_m && seen_outflow_ > 0.02) {
-            next_look = t + PlanPosition(t, seen_tip_S_ - off, s.tol_m) + h.reaction_s;
+          const Vec3 off(seen_pour_.stream_offset_m.x(), seen_pour_.stream_offset_m.y(), 0);
+          if (off.norm() > 0.6 * c_.layout.bore_radius_m && seen_pour_.outflow_ml_s > 0.02) {
+            next_look = t + PlanPosition(t, seen_.robot_tip_m - off, s.tol_m) + h.reaction_s;
             ++total_corrections_;
           }
           const double omega = h.pour_rate_deg_s * M_PI / 180;
-          if (seen_outflow_ < h.pour_flow_ml_s && !turned)
+          if (seen_pour_.outflow_ml_s < h.pour_flow_ml_s && !turned)
             PlanTilt(t, std::min(s.tilt_rad, tilt_now + omega * (next_look - t)), next_look - t);
           else
             PlanTilt(t, tilt_now, 1e-3);  // hold
@@ -279,7 +267,7 @@ void HapticOperatorModel::Integrate(double t_to) {
 DeviceStatus HapticOperatorModel::Read(double now_s, OperatorFrame& out) {
   if (!started_) {
     // the hand starts where the stylus puts the robot's point (the display shows it)
-    if (have_view_) x_ = R_.transpose() * (seen_tip_S_ - C_S_) / k_ + C_M_;  // eq. 1a inverted, as practised
+    if (have_view_) x_ = seen_.R_Slave_Master.transpose() * (seen_.robot_tip_m - seen_.C_S_m) / seen_.k + seen_.C_M_m;  // eq. 1a inverted, as practised
     started_ = true;
     t_ = now_s;
     eq_from_ = eq_to_ = x_;

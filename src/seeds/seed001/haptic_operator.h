@@ -24,6 +24,7 @@
 #include "core/random.h"
 #include "core/types.h"
 #include "devices/operator_device.h"
+#include "seeds/seed001/pour_views.h"
 
 namespace teletwin {
 
@@ -105,7 +106,7 @@ class HapticOperatorModel : public OperatorDevice {
   double PositionFraction(double t) const;  // minimum-jerk fraction of the current submovement
   double TiltAt(double t) const;
   void Integrate(double t_to);
-  Vec3 ToDevice(const Vec3& v_S) const { return R_.transpose() * v_S; }
+  Vec3 ToDevice(const Vec3& v_S) const { return seen_.R_Slave_Master.transpose() * v_S; }
   Mat3 StylusRotation(double tilt) const;
   Vec3 PourRimCentre(double tilt) const;
 
@@ -114,17 +115,15 @@ class HapticOperatorModel : public OperatorDevice {
   std::vector<Step> script_;
   size_t step_ = 0;
   double step_t0_ = -1;
-  // what the subject knows and sees
-  bool have_view_ = false;
-  double k_ = 2;
-  Mat3 R_ = Mat3::Identity();     // R_m^s
-  Vec3 C_M_ = Vec3::Zero(), C_S_ = Vec3::Zero();
-  Vec3 pour_dir_ = Vec3::UnitY();  // horizontal, from tube A to tube B
-  Vec3 seen_tip_S_ = Vec3::Zero(), seen_axis_S_ = -Vec3::UnitZ(), seen_stream_ = Vec3::Zero();
-  double seen_volume_a_ = 11, seen_outflow_ = 0, next_look_s_ = 0;
+  // what the subject knows and sees (the mapping it practised comes with the display's view)
+  HapticChannels haptic_channels_;
+  PourChannels pour_channels_;
+  bool bound_ = false, have_view_ = false, have_pour_view_ = false;
+  HapticView seen_;
+  PourView seen_pour_;
+  double next_look_s_ = 0;
   Vec3 force_M_ = Vec3::Zero();
-  int fb_force_ = -1, fb_tip_ = -1, fb_axis_ = -1, fb_va_ = -1, fb_out_ = -1, fb_stream_ = -1, fb_k_ = -1, fb_R_ = -1;
-  bool bound_ = false;
+  Vec3 pour_dir_ = Vec3::UnitY();  // horizontal, from tube A to tube B
   // the hand
   bool started_ = false;
   double t_ = 0;

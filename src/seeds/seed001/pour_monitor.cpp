@@ -18,7 +18,7 @@ constexpr double kMl = 1e6;  // m^3 -> mL
 }  // namespace
 
 PourMonitor::PourMonitor(std::string name, PourMonitorConfig config, const mjModel* m, EventLog* events)
-    : name_(std::move(name)), config_(config), events_(events), liquid_(config.liquid) {
+    : name_(std::move(name)), config_(config), events_(events), liquid_(config.liquid), channels_(MakePourChannels()) {
   tube_a_ = Require(m, mjOBJ_BODY, "tubeA", "body");
   tube_b_ = Require(m, mjOBJ_BODY, "tubeB", "body");
   tube_a_geom_ = Require(m, mjOBJ_GEOM, "tubeA_glass", "geom");
@@ -131,20 +131,17 @@ void PourMonitor::ReportMetrics(std::map<std::string, double>& m) const {
   m["pour.first_outflow_s"] = first_outflow_s_ >= 0 ? first_outflow_s_ : std::nan("");
 }
 
-void PourMonitor::DeclareFeedback(OperatorFeedback& fb) {
-  fb_first_ = fb.Declare("pour.volume_a_ml");
-  fb.Declare("pour.volume_b_ml");
-  fb.Declare("pour.volume_spilled_ml");
-  fb.Declare("pour.outflow_ml_s");
-  fb.Declare("pour.tube_a_seated");
-  fb.Declare3("pour.stream_offset");
-}
+void PourMonitor::DeclareFeedback(OperatorFeedback& fb) { channels_.Declare(fb); }
 
 void PourMonitor::PublishFeedback(double, OperatorFeedback& fb) const {
-  const double values[] = {liquid_.VolumeA() * kMl, liquid_.VolumeB() * kMl, liquid_.VolumeSpilled() * kMl,
-                           liquid_.OutflowRate() * kMl, seated_ ? 1.0 : 0.0};
-  for (int i = 0; i < 5; ++i) fb.Set(fb_first_ + i, values[i]);
-  fb.Set3(fb_first_ + 5, stream_offset_);
+  PourView v;
+  v.volume_a_ml = liquid_.VolumeA() * kMl;
+  v.volume_b_ml = liquid_.VolumeB() * kMl;
+  v.volume_spilled_ml = liquid_.VolumeSpilled() * kMl;
+  v.outflow_ml_s = liquid_.OutflowRate() * kMl;
+  v.tube_a_seated = seated_;
+  v.stream_offset_m = stream_offset_;
+  channels_.Write(v, fb);
 }
 
 void PourMonitor::AddOverlays(render::OverlayList& o) const {

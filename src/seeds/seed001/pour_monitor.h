@@ -16,6 +16,7 @@
 #include "core/event_log.h"
 #include "devices/operator_feedback.h"
 #include "plugins/overlay_source.h"
+#include "seeds/seed001/pour_views.h"
 #include "seeds/seed001/pure/liquid.h"
 #include "twin/plugin.h"
 
@@ -67,7 +68,7 @@ class PourMonitor : public Plugin, public FeedbackSource, public OverlaySource {
   bool have_prev_ = false, poured_ = false, seated_ = false, left_hole_ = false;
   double released_since_s_ = -1, loose_since_s_ = -1, done_s_ = -1, max_tilt_rad_ = 0, first_outflow_s_ = -1;
   Vec3 stream_offset_ = Vec3::Zero();  // where the latest parcel crossed tube B's rim plane, from B's axis
-  int fb_first_ = -1;  // pour.volume_a_ml; the other channels follow in declaration order
+  PourChannels channels_;
   std::string reason_;
 };
 

@@ -46,14 +46,8 @@ void ReadHapticParams(YamlMap& root, const YamlSource* src, const std::string& p
     c.mapping.k = k.scale_k;
   }
   if (auto mp = root.Map("mapping")) {
-    const YAML::Node R = mp->Raw("R");
-    if (R.IsDefined()) {
-      if (!R.IsSequence() || R.size() != 3) mp->Fail("R", "expected 3 rows of 3 numbers, got '" + NodeText(R) + "'");
-      for (int i = 0; i < 3; ++i) {
-        YAML::Node holder;
-        holder["row"] = R[i];
-        YamlMap row(holder, src, prefix + "mapping.R." + std::to_string(i));
-        std::vector<double> v;
+    ReadRotationRows(*mp, "R", c.mapping.R_Slave_Master);
+    std::vector<double> v;
         row.Numbers("row", v, 3, -1, 1);
         for (int j = 0; j < 3; ++j) c.mapping.R_Slave_Master(i, j) = v[j];
       }
@@ -227,26 +221,15 @@ std::vector<TrialRecord> RunPouring(const ExperimentOptions& o, const Registry& 
         r.subject_profile = std::string(1, static_cast<char>('A' + s % 26)) + (s < 2 ? " (experienced)" : "");
         r.trial = t;
         r.seed = TrialSeed(o.seed, mode, s, t);
-        std::vector<std::string> sets = o.overrides;
-        sets.push_back("seed=" + std::to_string(r.seed));
-        sets.push_back("operator.subject=" + std::to_string(s));
-        sets.push_back("operator.subject_seed=" + std::to_string(subject_seed));
-        Trial trial(LoadScenario(file, sets), registry);
-        const TrialResult res = trial.Run();
-        r.success = res.success;
-        r.failure = res.failure;
+        RunExperimentTrial(file, o,
+                           {"seed=" + std::to_string(r.seed), "operator.subject=" + std::to_string(s),
+                            "operator.subject_seed=" + std::to_string(subject_seed)},
+                           registry, "pour.task_time_s", {"pour.", "haptic.", "operator."}, r);
         if (r.success) ++successes;
-        auto metric = [&](const std::string& k) {
-          auto it = res.metrics.find(k);
-          return it == res.metrics.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
-        };
-        r.time_s = metric("pour.task_time_s");
-        for (const auto& [k, v] : res.metrics)
-          if (k.rfind("pour.", 0) == 0 || k.rfind("haptic.", 0) == 0 || k.rfind("operator.", 0) == 0) r.metrics[k] = v;
         r.metrics["mode_order"] = static_cast<double>(std::find(order.begin(), order.end(), mode) - order.begin() + 1);
         if (!o.quiet)
           std::fprintf(stderr, "subject %d mode %s trial %d: %s, %.2f s, %.2f mL in B\n", s + 1, mode.c_str(), t + 1,
-                       r.success ? "success" : r.failure.c_str(), r.time_s, metric("pour.volume_b_ml"));
+                       r.success ? "success" : r.failure.c_str(), r.time_s, r.metrics["pour.volume_b_ml"]);
         records.push_back(std::move(r));
       }
     }

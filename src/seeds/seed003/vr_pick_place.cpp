@@ -40,20 +40,7 @@ void ReadTeleopParams(YamlMap& root, const YamlSource* src, const std::string& p
     std::string mode = c.mapping.orientation_mode == vr::OrientationMode::kSeedEulerAdd ? "seed_euler_add" : "compose";
     mp->Choice("orientation_mode", mode, {"compose", "seed_euler_add"});
     c.mapping.orientation_mode = mode == "seed_euler_add" ? vr::OrientationMode::kSeedEulerAdd : vr::OrientationMode::kCompose;
-    const YAML::Node R = mp->Raw("R_hr");
-    if (R.IsDefined()) {
-      if (!R.IsSequence() || R.size() != 3) mp->Fail("R_hr", "expected 3 rows of 3 numbers, got '" + NodeText(R) + "'");
-      for (int i = 0; i < 3; ++i) {
-        YAML::Node holder;
-        holder["row"] = R[i];
-        YamlMap row(holder, src, prefix + "mapping.R_hr." + std::to_string(i));
-        std::vector<double> v;
-        row.Numbers("row", v, 3, -1, 1);
-        for (int j = 0; j < 3; ++j) c.mapping.R_RobotVr(i, j) = v[j];
-      }
-      if (!(c.mapping.R_RobotVr * c.mapping.R_RobotVr.transpose()).isIdentity(1e-9) || c.mapping.R_RobotVr.determinant() < 0)
-        mp->Fail("R_hr", "is not a rotation matrix (orthonormal, determinant +1)");
-    }
+    ReadRotationRows(*mp, "R_hr", c.mapping.R_RobotVr);
     mp->Finish();
   }
   if (auto f = root.Map("filter")) {
@@ -191,22 +178,13 @@ std::vector<TrialRecord> RunVrPickPlace(const ExperimentOptions& o, const Regist
         r.subject_profile = "subject" + std::to_string(s + 1);
         r.trial = t;
         r.seed = TrialSeed(o.seed, task, s, t);
-        std::vector<std::string> sets = o.overrides;
-        sets.push_back("seed=" + std::to_string(r.seed));
-        sets.push_back("operator.subject=" + std::to_string(s));
-        sets.push_back("operator.subject_seed=" + std::to_string(subject_seed));
-        Trial trial(LoadScenario(file, sets), registry);
-        const TrialResult res = trial.Run();
-        r.success = res.success;
-        r.failure = res.failure;
-        auto metric = [&](const std::string& k) {
-          auto it = res.metrics.find(k);
-          return it == res.metrics.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
-        };
-        r.time_s = metric("task.task_time_s");
-        for (const char* k : {"teleop.tracking_rms_m", "teleop.tracking_max_m", "teleop.clutches", "task.grasps",
-                              "task.final_xy_error_m", "robot.max_speed_ratio"})
-          r.metrics[k] = metric(k);
+        RunExperimentTrial(file, o,
+                           {"seed=" + std::to_string(r.seed), "operator.subject=" + std::to_string(s),
+                            "operator.subject_seed=" + std::to_string(subject_seed)},
+                           registry, "task.task_time_s",
+                           {"teleop.tracking_rms_m", "teleop.tracking_max_m", "teleop.clutches", "task.grasps",
+                            "task.final_xy_error_m", "robot.max_speed_ratio"},
+                           r);
         if (!o.quiet)
           std::fprintf(stderr, "task %s subject %d trial %d: %s, %.2f s\n", task.c_str(), s + 1, t + 1,
                        r.success ? "success" : r.failure.c_str(), r.time_s);
