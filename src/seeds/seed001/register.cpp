@@ -48,14 +48,6 @@ void ReadHapticParams(YamlMap& root, const YamlSource* src, const std::string& p
   if (auto mp = root.Map("mapping")) {
     ReadRotationRows(*mp, "R", c.mapping.R_Slave_Master);
     std::vector<double> v;
-        row.Numbers("row", v, 3, -1, 1);
-        for (int j = 0; j < 3; ++j) c.mapping.R_Slave_Master(i, j) = v[j];
-      }
-      const Mat3& M = c.mapping.R_Slave_Master;
-      if (!(M * M.transpose()).isIdentity(1e-9) || M.determinant() < 0)
-        mp->Fail("R", "is not a rotation matrix (orthonormal, determinant +1)");
-    }
-    std::vector<double> v;
     mp->Numbers("C_M_m", v, 3, -10, 10);
     if (!v.empty()) c.mapping.p_Master_center_m = Vec3(v[0], v[1], v[2]);
     v.clear();
