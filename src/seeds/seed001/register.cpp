@@ -221,7 +221,8 @@ std::vector<TrialRecord> RunPouring(const ExperimentOptions& o, const Registry& 
         r.metrics["mode_order"] = static_cast<double>(std::find(order.begin(), order.end(), mode) - order.begin() + 1);
         if (!o.quiet)
           std::fprintf(stderr, "subject %d mode %s trial %d: %s, %.2f s, %.2f mL in B\n", s + 1, mode.c_str(), t + 1,
-                       r.success ? "success" : r.failure.c_str(), r.time_s, r.metrics["pour.volume_b_ml"]);
+                       r.success ? "success" : r.failure.c_str(), r.time_s,
+                       r.metrics.count("pour.volume_b_ml") ? r.metrics.at("pour.volume_b_ml") : std::nan(""));
         records.push_back(std::move(r));
       }
     }
