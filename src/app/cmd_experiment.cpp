@@ -34,7 +34,7 @@ int RunExperiment(const std::vector<std::string>& argv) {
   o.overrides = a.All("--set");
   o.quiet = a.Flag("--quiet");
   const auto records = experiment->run(o, registry);
-  const std::string table = WriteExperimentTables(o.out_dir, name, o, records);
+  const std::string table = WriteExperimentTables(o.out_dir, name, o, records, experiment->paired);
   std::cout << table << "tables in " << o.out_dir << " (trials.csv, summary.csv, summary.json)\n";
   return 0;
 }

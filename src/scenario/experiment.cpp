@@ -19,6 +19,51 @@ uint64_t TrialSeed(uint64_t seed, const std::string& case_id, int subject, int t
   return Mix64(Mix64(Mix64(seed ^ HashName(case_id)) + static_cast<uint64_t>(subject)) + static_cast<uint64_t>(trial));
 }
 
+uint64_t PairedTrialSeed(uint64_t seed, int subject, int trial) {
+  return Mix64(Mix64(Mix64(seed ^ HashName("paired")) + static_cast<uint64_t>(subject)) + static_cast<uint64_t>(trial));
+}
+
+double StudentT975(int df) {
+  // the table's values (any statistics text), then linear in 1/df to the normal's 1.95996
+  static const double kT[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                              2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                              2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df < 1) return std::numeric_limits<double>::quiet_NaN();
+  if (df <= 30) return kT[df - 1];
+  struct Point { double df, t; };
+  static const Point kTail[] = {{30, 2.042}, {40, 2.021}, {60, 2.000}, {120, 1.980}};
+  for (int i = 0; i < 3; ++i)
+    if (df <= kTail[i + 1].df) {
+      const double a = 1 / kTail[i].df, b = 1 / kTail[i + 1].df, x = 1.0 / df;
+      return kTail[i].t + (kTail[i + 1].t - kTail[i].t) * (x - a) / (b - a);
+    }
+  const double x = 120.0 / df;  // 120 .. infinity
+  return 1.95996 + (1.980 - 1.95996) * x;
+}
+
+PairedDifference ComparePaired(const std::vector<TrialRecord>& records, const PairedComparison& cmp) {
+  std::map<std::pair<int, int>, double> base;
+  for (const auto& r : records)
+    if (r.case_id == cmp.baseline && r.success) base[{r.subject, r.trial}] = r.time_s;
+  std::vector<double> d;
+  for (const auto& r : records) {
+    if (r.case_id != cmp.case_id || !r.success) continue;
+    if (auto it = base.find({r.subject, r.trial}); it != base.end()) d.push_back(r.time_s - it->second);
+  }
+  PairedDifference p;
+  p.n = static_cast<int>(d.size());
+  p.mean_diff_s = Mean(d);
+  p.ci95_lo_s = p.ci95_hi_s = std::numeric_limits<double>::quiet_NaN();
+  if (p.n >= 2) {
+    double ss = 0;
+    for (double x : d) ss += (x - p.mean_diff_s) * (x - p.mean_diff_s);
+    const double half = StudentT975(p.n - 1) * std::sqrt(ss / (p.n - 1)) / std::sqrt(static_cast<double>(p.n));
+    p.ci95_lo_s = p.mean_diff_s - half;
+    p.ci95_hi_s = p.mean_diff_s + half;
+  }
+  return p;
+}
+
 double Mean(const std::vector<double>& v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   double s = 0;
@@ -73,7 +118,8 @@ nlohmann::json JsonNumber(double v) { return std::isnan(v) ? nlohmann::json(null
 }  // namespace
 
 std::string WriteExperimentTables(const std::string& dir, const std::string& experiment,
-                                  const ExperimentOptions& options, const std::vector<TrialRecord>& records) {
+                                  const ExperimentOptions& options, const std::vector<TrialRecord>& records,
+                                  const std::vector<PairedComparison>& paired) {
   namespace fs = std::filesystem;
   std::set<std::string> metric_names;
   for (const auto& r : records)
@@ -175,6 +221,22 @@ std::string WriteExperimentTables(const std::string& dir, const std::string& exp
     for (const auto& m : metric_names) row["metrics_median"][m] = JsonNumber(values.count(m) ? Median(values[m]) : std::nan(""));
     summary["cases"].push_back(row);
     std::snprintf(line, sizeof(line), "%-8s %7d %9d %9d %12.2f\n", c.c_str(), n, ok, n - ok, Median(times));
+    text += line;
+  }
+  // paired comparisons: the same subject and trial in both cases
+  summary["paired"] = nlohmann::json::array();
+  if (!paired.empty()) {
+    text += "\n";
+    std::snprintf(line, sizeof(line), "%-8s %-8s %4s %14s %22s\n", "case", "baseline", "n", "mean diff [s]", "95 % CI [s]");
+    text += line;
+  }
+  for (const PairedComparison& cmp : paired) {
+    const PairedDifference p = ComparePaired(records, cmp);
+    summary["paired"].push_back({{"case", cmp.case_id}, {"baseline", cmp.baseline}, {"n", p.n},
+                                 {"mean_diff_s", JsonNumber(p.mean_diff_s)},
+                                 {"ci95_s", nlohmann::json::array({JsonNumber(p.ci95_lo_s), JsonNumber(p.ci95_hi_s)})}});
+    std::snprintf(line, sizeof(line), "%-8s %-8s %4d %14.2f   [%8.2f, %8.2f]\n", cmp.case_id.c_str(), cmp.baseline.c_str(), p.n,
+                  p.mean_diff_s, p.ci95_lo_s, p.ci95_hi_s);
     text += line;
   }
   fs::create_directories(dir);

@@ -39,9 +39,15 @@ class Registry;
 // runs the experiment's trials; trials are composed from `registry`
 using ExperimentFn = std::function<std::vector<TrialRecord>(const ExperimentOptions&, const Registry& registry)>;
 
+// a comparison of two cases on paired trials: the same subject and trial index in both
+struct PairedComparison {
+  std::string case_id, baseline;
+};
+
 struct ExperimentInfo {
   std::string name, summary;
   ExperimentFn run;
+  std::vector<PairedComparison> paired;  // reported in summary.json `paired`
 };
 
 // experiments are registered in the Registry (scenario/registry.h) by their seed modules
@@ -56,12 +62,28 @@ void RunExperimentTrial(const std::string& file, const ExperimentOptions& option
 
 // the seed of one trial, from the experiment seed and its coordinates
 uint64_t TrialSeed(uint64_t seed, const std::string& case_id, int subject, int trial);
+// common random numbers: the seed of subject s, trial t, the same in every case, so differences
+// between cases on paired trials are the cases' and not the draws'
+uint64_t PairedTrialSeed(uint64_t seed, int subject, int trial);
+
+// mean difference of paired times (case minus baseline) with its 95 % confidence interval
+// (Student's t on n - 1 degrees of freedom); n pairs where both trials succeeded
+struct PairedDifference {
+  int n = 0;
+  double mean_diff_s = 0;
+  double ci95_lo_s = 0, ci95_hi_s = 0;  // NaN for n < 2
+};
+PairedDifference ComparePaired(const std::vector<TrialRecord>& records, const PairedComparison& comparison);
+// the two-sided 95 % quantile of Student's t with df degrees of freedom (df >= 1)
+double StudentT975(int df);
 
 // writes DIR/trials.csv (one row per trial), DIR/summary.csv and DIR/summary.json (per case and
 // subject: trials, successes, failures, mean and median time over successful trials, and the mean
-// of every metric); returns the summary as text for printing
+// of every metric; per case: medians; `paired`: each comparison's ComparePaired); returns the
+// summary as text for printing
 std::string WriteExperimentTables(const std::string& dir, const std::string& experiment,
-                                  const ExperimentOptions& options, const std::vector<TrialRecord>& records);
+                                  const ExperimentOptions& options, const std::vector<TrialRecord>& records,
+                                  const std::vector<PairedComparison>& paired = {});
 
 // mean and median of values (NaN for an empty list)
 double Mean(const std::vector<double>& v);

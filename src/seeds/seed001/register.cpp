@@ -212,7 +212,7 @@ std::vector<TrialRecord> RunPouring(const ExperimentOptions& o, const Registry& 
         r.subject = s;
         r.subject_profile = std::string(1, static_cast<char>('A' + s % 26)) + (s < 2 ? " (experienced)" : "");
         r.trial = t;
-        r.seed = TrialSeed(o.seed, mode, s, t);
+        r.seed = PairedTrialSeed(o.seed, s, t);  // common random numbers: the same draws in every mode
         RunExperimentTrial(file, o,
                            {"seed=" + std::to_string(r.seed), "operator.subject=" + std::to_string(s),
                             "operator.subject_seed=" + std::to_string(subject_seed)},
@@ -237,7 +237,10 @@ void Register_seed001(Registry& registry) {
   registry.AddPlugin("haptic_linkage", MakeHapticLinkage, origin);
   registry.AddPlugin("pour_monitor", MakePourMonitor, origin);
   registry.AddOperator("haptic_operator", MakeHapticOperator, origin);
-  registry.AddExperiment({"pouring", "seed 001: haptic virtual linkage and virtual tools, pouring between tubes in four modes", RunPouring},
+  // the seed's comparisons (section 4): the spring (S-NA, S-A against NS-NA, NS-A) and the tools
+  // (NS-A, S-A against NS-NA, S-NA), on paired trials
+  registry.AddExperiment({"pouring", "seed 001: haptic virtual linkage and virtual tools, pouring between tubes in four modes", RunPouring,
+                          {{"S-NA", "NS-NA"}, {"NS-A", "NS-NA"}, {"S-A", "NS-A"}, {"S-A", "S-NA"}}},
                          origin);
 }
 
