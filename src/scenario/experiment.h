@@ -16,6 +16,7 @@ namespace teletwin {
 struct ExperimentOptions {
   int subjects = 3;
   int trials = 3;
+  int throws = 0;       // --throws N, for experiments counted in throws (seed 002 catching); 0 = not given
   uint64_t seed = 1;
   std::string out_dir = "results/experiment";
   std::vector<std::string> overrides;  // --set key=value, applied to every trial's scenario
@@ -39,9 +40,14 @@ class Registry;
 // runs the experiment's trials; trials are composed from `registry`
 using ExperimentFn = std::function<std::vector<TrialRecord>(const ExperimentOptions&, const Registry& registry)>;
 
+// writes an experiment's own tables into options.out_dir instead of WriteExperimentTables; returns
+// the text to print (naming the files)
+using ExperimentTablesFn = std::function<std::string(const ExperimentOptions&, const std::vector<TrialRecord>&)>;
+
 struct ExperimentInfo {
   std::string name, summary;
   ExperimentFn run;
+  ExperimentTablesFn write_tables;  // empty: WriteExperimentTables (trials.csv, summary.csv, summary.json)
 };
 
 // experiments are registered in the Registry (scenario/registry.h) by their seed modules
