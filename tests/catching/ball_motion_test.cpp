@@ -39,7 +39,7 @@ TEST(SeedEngine, FreeFallClosedForm) {
 TEST(SeedEngine, ConvergesToTheParabolaWithTheTimeStep) {
   SeedEngineParams p;
   const Vec3 p0(0, 1.5, 2.0), v0(0, 3.0, -5.0);
-  for (double dt : {0.032, 0.016, 0.008, 0.001}) {
+  for (double dt : {0.04, 0.02, 0.01, 0.001}) {  // whole numbers of steps in 1 s
     SeedBallEngine e(p);
     e.Set(p0, v0);
     const int n = static_cast<int>(std::lround(1.0 / dt));

@@ -48,15 +48,26 @@ TEST(Eq3Torus, PointsKnownInsideAndOutside) {
   EXPECT_FALSE(t.Contains(Vec3(2.0, 0, 0.5)));
 }
 
-// the stretched arm, tool in line, is on the boundary: A3 = atan(35/420) (docs/ROBOTS.md), A5 = 0
+// the stretched arm with the tool in line is on the boundary: A3 = atan(35/420) puts the forearm
+// (elbow -> wrist centre) in line with the upper arm (docs/ROBOTS.md), and A5 = -+atan(35/420)
+// turns the tool from the roll axis onto that line (the wrist centre is 35 mm off the A3 axis'
+// plane, so with A5 = 0 the tool points 4.76 deg off it and the reach is 0.6 mm shorter)
 TEST(Eq3Torus, StretchedArmIsOnTheBoundary) {
   Rng rng(3, "torus-stretched");
+  const double off = std::atan(35.0 / 420.0);
   for (int k = 0; k < 100; ++k) {
     VecX q(6);
-    q << rng.Uniform(-2.9, 2.9), rng.Uniform(-3.3, 0.78), std::atan(35.0 / 420.0), rng.Uniform(-3, 3), 0.0,
-        rng.Uniform(-3, 3);
-    const Vec3 p = Policy().TcpAt(q);
-    EXPECT_NEAR(Policy().Torus().Residual(p), 0.0, 1e-12) << k;
+    // A4 = 0: A5 bends in the arm plane; A2 in front of vertical (reaching back over A1 the tcp is
+    // nearer the circle's far side, i.e. inside)
+    q << rng.Uniform(-2.9, 2.9), rng.Uniform(-1.5, 0.78), off, 0.0, 0.0, rng.Uniform(-3, 3);
+    double best = -1e9;
+    for (double a5 : {off, -off}) {
+      q[4] = a5;
+      best = std::max(best, Policy().Torus().Residual(Policy().TcpAt(q)));
+    }
+    EXPECT_NEAR(best, 0.0, 1e-12) << k;
+    q[4] = 0;
+    EXPECT_LT(Policy().Torus().Residual(Policy().TcpAt(q)), -1e-3) << "A5 = 0 is inside";
   }
 }
 

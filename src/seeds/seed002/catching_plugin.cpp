@@ -189,13 +189,13 @@ void CatchingPlugin::LoopCycle(double now, mjData* d) {
       // a held, caught or immobilized ball (state 6) is not the launcher's
       if (events_) events_->Add(now, "launch_skipped", name_, std::string("the ball is in state ") + catching::Name(before));
     } else {
-    in_.external_force = true;
-    engine_.Set(config_.launch->position_m, config_.launch->velocity_m_s);
-    SetBallWorld(d, X_World_Seed_ * config_.launch->position_m, X_World_Seed_.linear() * config_.launch->velocity_m_s);
-    in_.ball_prev_m = config_.launch->position_m;
-    thrown_ = true;
-    release_s_ = now;
-    release_speed_m_s_ = config_.launch->velocity_m_s.norm();
+      in_.external_force = true;
+      engine_.Set(config_.launch->position_m, config_.launch->velocity_m_s);
+      SetBallWorld(d, X_World_Seed_ * config_.launch->position_m, X_World_Seed_.linear() * config_.launch->velocity_m_s);
+      in_.ball_prev_m = config_.launch->position_m;
+      thrown_ = true;
+      release_s_ = now;
+      release_speed_m_s_ = config_.launch->velocity_m_s.norm();
     }
   }
   in_.ball_m = BallSeed(d);
