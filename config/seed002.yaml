@@ -30,7 +30,9 @@ planner:
   time_margin_s: 0.06      # arrival at least this long before the ball (latency + servo lag, chosen)
   min_tcp_height_m: 0.25   # no interception lower than this above the floor (links clear the floor)
   speed_scale: 0.9         # the generator uses 90 % of the KR6's speed limits ...
-  accel_scale: 0.9         # ... and of its (estimated) acceleration limits
+  accel_scale: 0.5         # ... and half its (estimated) acceleration limits: above ~0.5 the
+                           # model's A1 torque limit (200 N m) saturates with the arm stretched
+                           # sideways, the servo lags and then overshoots the speed limit
   recheck_tolerance_m: 0.02  # a committed point must stay this close to the re-predicted path
   horizon_s: 3.0           # prediction horizon
 end_on_rest: true          # a trial ends when the thrown ball is at rest (state 6)

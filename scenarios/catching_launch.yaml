@@ -24,5 +24,6 @@ plugins:
 checks:
   catching.caught: {min: 1}
 video:
-  cameras: [side]
+  cameras: [user]
+  size: [480, 360]
   in_suite: true

@@ -79,6 +79,6 @@
 
     <!-- the user's view (seed frame (0, 1.6, 2.8), looking along -Z) and a side view -->
     <camera name="user" pos="4.8 0 1.6" xyaxes="0 1 0 -0.3 0 1" fovy="55"/>
-    <camera name="side" pos="1.6 -1.9 1.1" xyaxes="1 0 0 0 0.15 1" fovy="60"/>
+    <camera name="side" pos="1.4 -1.95 2.3" xyaxes="1 0 0 0 0.6 0.8" fovy="75"/>
   </worldbody>
 </mujoco>

@@ -212,7 +212,7 @@ std::string WriteCatchingTables(const ExperimentOptions& o, const std::vector<Tr
   };
   std::string csv =
       "case,throw,seed,hand,target_x_m,target_y_m,target_z_m,release_speed_m_s,torus_hit,reachable,attempted,caught,"
-      "time_to_catch_s,peak_speed_ratio,commit_slack_s,abandoned,ball_final_state,termination\n";
+      "time_to_catch_s,peak_speed_ratio,reachable_slack_s,commit_slack_s,abandoned,ball_final_state,termination\n";
   struct Tally {
     int throws = 0, reachable = 0, caught_reachable = 0, caught = 0, attempted = 0, attempts_unreachable = 0,
         torus_unreachable = 0;
@@ -229,7 +229,8 @@ std::string WriteCatchingTables(const ExperimentOptions& o, const std::vector<Tr
            Num(metric(r, "operator.target_y_m")) + "," + Num(metric(r, "operator.target_z_m")) + "," +
            Num(metric(r, "catching.release_speed_m_s")) + "," + (torus ? "1" : "0") + "," + (reachable ? "1" : "0") + "," +
            (attempted ? "1" : "0") + "," + (caught ? "1" : "0") + "," + Num(metric(r, "catching.time_to_catch_s")) + "," +
-           Num(metric(r, "robot.max_speed_ratio")) + "," + Num(metric(r, "catching.commit_slack_s")) + "," +
+           Num(metric(r, "robot.max_speed_ratio")) + "," + Num(metric(r, "catching.reachable_slack_s")) + "," +
+           Num(metric(r, "catching.commit_slack_s")) + "," +
            Num(metric(r, "catching.abandoned")) + "," + Num(metric(r, "catching.ball_state")) + "," +
            (metric(r, "termination_done") == 1 ? "done" : "not_done") + "\n";
     for (Tally* t : {&tally[r.case_id], &all}) {

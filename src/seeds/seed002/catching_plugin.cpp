@@ -210,6 +210,7 @@ void CatchingPlugin::LoopCycle(double now, mjData* d) {
     Predict(now, d);
     const catching::Interception& o = oracle_->Plan(now, *path_, commander_->Generator(), true);
     reachable_ = o.found;
+    reachable_slack_s_ = o.found ? o.slack_s : 0.0;
     torus_hit_ = o.in_torus > 0;
   }
   // the animation engine moves a free ball once per loop cycle (seed mode)
@@ -335,6 +336,7 @@ void CatchingPlugin::ReportMetrics(std::map<std::string, double>& m) const {
     m[p + "release_speed_m_s"] = release_speed_m_s_;
   }
   if (attempted_) m[p + "commit_slack_s"] = commit_slack_s_;
+  if (reachable_) m[p + "reachable_slack_s"] = reachable_slack_s_;
   m[p + "attempts"] = commander_->Attempts();
   m[p + "abandoned"] = commander_->Abandoned();
   m[p + "transitions"] = transitions_;
@@ -414,10 +416,10 @@ void CatchingPlugin::AddOverlays(render::OverlayList& o) const {
   o.spheres.push_back({X_World_Seed_ * in_.tcp_m, config_.supervisor.gripper_sphere_radius_m,
                        supervisor_.Gripper() == catching::GripperState::kClosed ? Rgba{1, 0.4f, 0.2f, 0.3f} : Rgba{0.2f, 0.8f, 1, 0.2f}});
   char text[200];
-  std::snprintf(text, sizeof text, "ball %s   robot %s   hands %s/%s   gripper %s   (%s mode)",
+  std::snprintf(text, sizeof text, "ball %s  robot %s  hands %s/%s  gripper %s  %s",
                 catching::Name(supervisor_.Ball()), catching::Name(supervisor_.Robot()), catching::Name(supervisor_.Hand(0)),
                 catching::Name(supervisor_.Hand(1)), catching::Name(supervisor_.Gripper()), config_.seed_mode ? "seed" : "physical");
-  o.texts.push_back({render::OverlayText::Corner::kTopLeft, text, {}});
+  o.texts.push_back({render::OverlayText::Corner::kBottomLeft, text, {}});
 }
 
 }  // namespace teletwin

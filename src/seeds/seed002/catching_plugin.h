@@ -125,7 +125,7 @@ class CatchingPlugin : public Plugin, public OverlaySource, public FeedbackSourc
   bool thrown_ = false;
   double release_s_ = -1, release_speed_m_s_ = 0;
   bool reachable_ = false, torus_hit_ = false, attempted_ = false, caught_ = false;
-  double time_to_catch_s_ = -1, first_commit_s_ = -1, commit_slack_s_ = 0;
+  double time_to_catch_s_ = -1, first_commit_s_ = -1, commit_slack_s_ = 0, reachable_slack_s_ = 0;
   Vec3 interception_Base_ = Vec3::Zero();
   int transitions_ = 0;
   bool done_ = false;

@@ -19,7 +19,7 @@ namespace teletwin::catching {
 
 struct CommanderParams {
   double speed_scale = 0.9;        // share of the joint speed limits the generator uses
-  double accel_scale = 0.9;        // share of the acceleration limits
+  double accel_scale = 0.5;        // share of the acceleration limits (config/seed002.yaml: A1 torque)
   double recheck_tolerance_m = 0.02;  // a committed point must stay this close to the predicted path
   PlannerParams planner;
 };
