@@ -12,7 +12,7 @@ duration_s: 12
 log:
   trajectory_rate_hz: 50
 operator:
-  model: ball_thrower
+  model: thrower
   hand: random
 plugins:
   - type: ball_catching

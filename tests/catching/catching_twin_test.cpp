@@ -36,18 +36,9 @@ std::vector<std::string> Transitions(const TrialResult& r) {
   return out;
 }
 
-std::set<std::string> TableRows() {
-  std::set<std::string> rows;
-  for (const auto& t : BallTransitions()) rows.insert(Describe("ball", Name(t.from), Name(t.to), Name(t.event)));
-  for (const auto& t : RobotTransitions()) rows.insert(Describe("robot", Name(t.from), Name(t.to), Name(t.event)));
-  for (const char* h : {"hand_left", "hand_right"})
-    for (const auto& t : HandTransitions()) rows.insert(Describe(h, Name(t.from), Name(t.to), Name(t.event)));
-  for (const auto& t : GripperTransitions()) rows.insert(Describe("gripper", Name(t.from), Name(t.to), Name(t.event)));
-  return rows;
-}
-
 void ExpectOnlyTableRows(const TrialResult& r) {
-  const auto rows = TableRows();
+  const auto all = AllRowDescriptions();
+  const std::set<std::string> rows(all.begin(), all.end());
   for (const auto& t : Transitions(r)) EXPECT_TRUE(rows.count(t)) << "not a transition of the figures: " << t;
 }
 

@@ -9,20 +9,13 @@
 
 #include <cmath>
 
+#include "catching/catching_test_util.h"
 #include "core/random.h"
-#include "robots/kr6/kr6.h"
-#include "seeds/seed002/pure/catching_commander.h"
 
 namespace teletwin::catching {
 namespace {
 
-const Arm& Kr6() { return ArmById("kr6"); }
-const ReachPolicy& Policy() {
-  static const ReachPolicy p(Kr6(), Kr6Geometry());
-  return p;
-}
-VecX Home() { return VecX::Map(Kr6().spec.home_rad.data(), 6); }
-const Vec3 kG(0, 0, -9.81);
+using namespace test;
 
 TEST(Path, BallisticSamplesAndGroundTime) {
   PredictedPath path;
@@ -107,44 +100,31 @@ TEST(JointRamp, RespectsScaledLimitsFromAMovingStart) {
 
 // a throw aimed through a point in front of the robot at shoulder height
 TEST(Planner, KnownReachableThrowIsPlannedAndFinishedInTime) {
-  CommanderParams cp;
-  JointRamp ramp(Kr6().spec.limits, cp.speed_scale, cp.accel_scale);
-  ramp.Reset(Home());
-  InterceptionPlanner planner(Policy(), cp.planner, ramp);
-  // from 4 m in front, 1.5 m high, landing near (0.7, 0.1, 0.6) after 0.9 s
-  const Vec3 target(0.7, 0.1, 0.6), p0(4.2, 0.0, 1.5);
+  PlannerCase c;
+  // from 4 m in front, 1.5 m high, through (0.7, 0.1, 0.6) after 0.9 s
   const double T = 0.9;
-  const Vec3 v0 = (target - p0 - 0.5 * kG * T * T) / T;
-  PredictedPath path;
-  PredictBallistic(0.0, p0, v0, kG, 0.004, 3.0, 0.033, path);
-  const Interception& r = planner.Plan(0.0, path, ramp);
+  c.Throw(Vec3(4.2, 0.0, 1.5), Vec3(0.7, 0.1, 0.6), T);
+  const Interception& r = c.planner.Plan(0.0, c.path, c.ramp);
   ASSERT_TRUE(r.found);
   EXPECT_LE(r.t_s, T + 1e-9) << "the earliest feasible point comes no later than the aimed one";
   EXPECT_NEAR((Policy().TcpAt(r.q_rad) - r.p_Base_m).norm(), 0, 1e-9);
   // run the generator: it is at the point, stopped, at least the margin before the ball
-  JointRamp run = ramp;
+  JointRamp run = c.ramp;
   run.SetTarget(r.q_rad);
   double t = 0;
-  while (!run.AtTarget()) {
+  for (int s = 0; s < 1000 && !run.AtTarget(); ++s) {
     run.Step(0.004);
     t += 0.004;
   }
-  EXPECT_LE(t, r.t_s - cp.planner.time_margin_s + 1e-9);
+  EXPECT_LE(t, r.t_s - c.params.planner.time_margin_s + 1e-9);
   EXPECT_NEAR(t, r.move_time_s, 1e-12);
 }
 
 TEST(Planner, ThrowOutsideTheWorkspaceIsNotPlanned) {
-  CommanderParams cp;
-  JointRamp ramp(Kr6().spec.limits, cp.speed_scale, cp.accel_scale);
-  ramp.Reset(Home());
-  InterceptionPlanner planner(Policy(), cp.planner, ramp);
+  PlannerCase c;
   // lands 2 m to the side of the robot
-  const Vec3 target(0.5, 2.0, 0.033), p0(4.2, 0.0, 1.5);
-  const double T = 1.0;
-  const Vec3 v0 = (target - p0 - 0.5 * kG * T * T) / T;
-  PredictedPath path;
-  PredictBallistic(0.0, p0, v0, kG, 0.004, 3.0, 0.033, path);
-  const Interception& r = planner.Plan(0.0, path, ramp, true);
+  c.Throw(Vec3(4.2, 0.0, 1.5), Vec3(0.5, 2.0, 0.033), 1.0);
+  const Interception& r = c.planner.Plan(0.0, c.path, c.ramp, true);
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.in_torus, 0);
 }
@@ -163,7 +143,7 @@ TEST(Planner, RandomThrowsEveryPlanIsFeasible) {
     const Vec3 p0(rng.Uniform(3.5, 4.5), rng.Uniform(-0.5, 0.5), rng.Uniform(1.0, 1.8));
     const Vec3 target(rng.Uniform(-0.5, 1.8), rng.Uniform(-1.8, 1.8), rng.Uniform(0.0, 1.6));
     const double T = rng.Uniform(0.5, 1.2);
-    const Vec3 v0 = (target - p0 - 0.5 * kG * T * T) / T;
+    const Vec3 v0 = AimedVelocity(p0, target, T);
     PredictedPath path;
     PredictBallistic(0.0, p0, v0, kG, 0.004, 3.0, 0.033, path);
     const Interception& r = planner.Plan(0.0, path, ramp, true);
@@ -198,9 +178,8 @@ TEST(Commander, FacesTheBallThenCommitsAndGoesHomeAfterTheCatch) {
   EXPECT_NEAR(c.Position()[0], -std::numbers::pi / 2, 1e-9);
   for (int i = 1; i < 6; ++i) EXPECT_NEAR(c.Position()[i], Home()[i], 1e-12);
   // a throw in flight: commits
-  const Vec3 target(0.7, 0.1, 0.6), p0(4.2, 0.0, 1.5);
-  const double T = 0.9;
-  const Vec3 v0 = (target - p0 - 0.5 * kG * T * T) / T;
+  const Vec3 p0(4.2, 0.0, 1.5);
+  const Vec3 v0 = AimedVelocity(p0, Vec3(0.7, 0.1, 0.6), 0.9);
   PredictedPath path;
   PredictBallistic(2.0, p0, v0, kG, 0.004, 3.0, 0.033, path);
   EXPECT_TRUE(c.Decide(2.0, RobotState::kTryCatch, BallState::kReleasedRight, p0, path));

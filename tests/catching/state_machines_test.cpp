@@ -181,12 +181,9 @@ TEST(Supervisor, SeedModeRestsOnReachingTheGround) {
 
 // seeded random room input: only table rows fire, and the coupled states agree every cycle
 TEST(Supervisor, RandomInputOnlyTableRowsAndConsistentStates) {
-  std::set<std::string> rows;
-  for (const auto& t : BallTransitions()) rows.insert(Describe("ball", Name(t.from), Name(t.to), Name(t.event)));
-  for (const auto& t : RobotTransitions()) rows.insert(Describe("robot", Name(t.from), Name(t.to), Name(t.event)));
-  for (const char* h : {"hand_left", "hand_right"})
-    for (const auto& t : HandTransitions()) rows.insert(Describe(h, Name(t.from), Name(t.to), Name(t.event)));
-  for (const auto& t : GripperTransitions()) rows.insert(Describe("gripper", Name(t.from), Name(t.to), Name(t.event)));
+  const auto all = AllRowDescriptions();
+  const std::set<std::string> rows(all.begin(), all.end());
+  ASSERT_EQ(rows.size(), 13u + 6u + 2 * 2u + 2u);
 
   std::set<std::string> seen;
   for (uint64_t seed = 1; seed <= 20; ++seed) {

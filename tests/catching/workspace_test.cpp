@@ -10,17 +10,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "catching/catching_test_util.h"
 #include "core/random.h"
-#include "robots/kr6/kr6.h"
 
 namespace teletwin::catching {
 namespace {
 
-const Arm& Kr6() { return ArmById("kr6"); }
-const ReachPolicy& Policy() {
-  static const ReachPolicy p(Kr6(), Kr6Geometry());
-  return p;
-}
+using namespace test;
 
 TEST(Eq3Torus, ConstantsFromTheKr6) {
   const TorusWorkspace& t = Policy().Torus();
@@ -86,7 +82,7 @@ TEST(Eq3Torus, ContainsEveryReachablePosition) {
 
 TEST(ReachPolicy, SolutionsPutTheTcpOnTheTargetWithTheRadialApproach) {
   Rng rng(5, "policy");
-  const VecX home = VecX::Map(Kr6().spec.home_rad.data(), 6);
+  const VecX home = Home();
   int solved = 0;
   for (int k = 0; k < 500; ++k) {
     const Vec3 p(rng.Uniform(-1.2, 1.2), rng.Uniform(-1.2, 1.2), rng.Uniform(0, 1.6));

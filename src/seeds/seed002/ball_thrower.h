@@ -1,5 +1,5 @@
 #pragma once
-// A simulated user of seed 002's room (operator model `ball_thrower`): wearing the SPIDAR hand
+// A simulated user of seed 002's room (operator model `thrower`): wearing the SPIDAR hand
 // attachments and the data gloves, the user picks the ball up with one hand and throws it toward a
 // target. It perceives the room only through the feedback channels of `ball_catching` (what the
 // screen shows: the ball, its state, the virtual hands, the hand mapping), never mjData.
@@ -51,7 +51,7 @@ class BallThrower : public OperatorDevice {
  public:
   explicit BallThrower(const BallThrowerConfig& c);
 
-  std::string Name() const override { return "ball_thrower"; }
+  std::string Name() const override { return "thrower"; }
   DeviceStatus Read(double now_s, OperatorFrame& out) override;
   DeviceStatus Feedback(double now_s, const OperatorFeedback& feedback) override;
   void ReportMetrics(std::map<std::string, double>& metrics) const override;

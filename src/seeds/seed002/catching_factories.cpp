@@ -1,5 +1,5 @@
 // Seed 002's factories (strict YAML; the plugin's defaults from config/seed002.yaml, read with the
-// same keys as a scenario's `ball_catching` entry), the operator model `ball_thrower`, and the
+// same keys as a scenario's `ball_catching` entry), the operator model `thrower`, and the
 // experiment `teletwin experiment catching --throws N --out DIR`.
 
 #include "seeds/seed002/catching_factories.h"
@@ -293,7 +293,7 @@ std::string WriteCatchingTables(const ExperimentOptions& o, const std::vector<Tr
 void RegisterCatching(Registry& registry) {
   const std::string origin = "seed002 (src/seeds/seed002)";
   registry.AddPlugin("ball_catching", MakeCatching, origin);
-  registry.AddOperator("ball_thrower", MakeBallThrower, origin);
+  registry.AddOperator("thrower", MakeBallThrower, origin);
   ExperimentInfo info;
   info.name = "catching";
   info.summary = "seed 002: throws at the KR6 in both ball modes (physical, seed); --throws N per mode; throws.csv, summary.json";

@@ -1,5 +1,5 @@
 #pragma once
-// Seed 002 on the twin: the plugin type `ball_catching`, the operator model `ball_thrower` and the
+// Seed 002 on the twin: the plugin type `ball_catching`, the operator model `thrower` and the
 // experiment `catching` (catching_factories.cpp).
 
 #include "scenario/registry.h"
@@ -13,7 +13,7 @@ void ReadCatchingParams(YamlMap& root, CatchingConfig& config);
 // config/seed002.yaml into config (the defaults)
 void Seed002Defaults(CatchingConfig& config);
 
-// registers ball_catching, ball_thrower and `teletwin experiment catching`
+// registers ball_catching, thrower and `teletwin experiment catching`
 void RegisterCatching(Registry& registry);
 
 }  // namespace teletwin

@@ -93,4 +93,21 @@ std::string Describe(const char* machine, const char* from, const char* to, cons
   return std::string(machine) + " " + from + "->" + to + " " + event;
 }
 
+namespace {
+template <typename S, typename E>
+void AddRows(std::vector<std::string>& out, const char* machine, std::span<const Transition<S, E>> table) {
+  for (const auto& t : table) out.push_back(Describe(machine, Name(t.from), Name(t.to), Name(t.event)));
+}
+}  // namespace
+
+std::vector<std::string> AllRowDescriptions() {
+  std::vector<std::string> out;
+  AddRows(out, "ball", BallTransitions());
+  AddRows(out, "robot", RobotTransitions());
+  AddRows(out, "hand_left", HandTransitions());
+  AddRows(out, "hand_right", HandTransitions());
+  AddRows(out, "gripper", GripperTransitions());
+  return out;
+}
+
 }  // namespace teletwin::catching

@@ -13,6 +13,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace teletwin::catching {
 
@@ -128,5 +129,8 @@ using GripperMachine = StateMachine<GripperState, GripperEvent>;
 
 // "ball 3->5 catch": the text of a transition event
 std::string Describe(const char* machine, const char* from, const char* to, const char* event);
+// the text of every row of the four tables, as the events name them (machines "ball", "robot",
+// "hand_left", "hand_right", "gripper"): the only transitions a run may record
+std::vector<std::string> AllRowDescriptions();
 
 }  // namespace teletwin::catching
