@@ -130,6 +130,23 @@ TEST(Catching, WrongControllerModeIsAClearError) {
   }
 }
 
+TEST(Catching, BadParametersNameTheKeyAndValue) {
+  auto message = [](const std::vector<std::string>& sets) {
+    try {
+      RunTrial("scenarios/catching_launch.yaml", sets);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({"plugins.0.history_size=1"}).find("plugins.0.history_size"), std::string::npos);
+  EXPECT_NE(message({"plugins.0.mode=magic"}).find("magic"), std::string::npos);
+  EXPECT_NE(message({"plugins.0.glove.open_threshold=0.9"}).find("open_threshold"), std::string::npos);
+  EXPECT_NE(message({"plugins.0.loop_period_s=0.005"}).find("whole number of robot cycles"), std::string::npos);
+  EXPECT_NE(message({"plugins.0.wobble=1"}).find("wobble"), std::string::npos);
+  EXPECT_NE(message({"robot.id=ur5", "scene=models/scenes/ur5_scene.xml"}).find("needs the KR6"), std::string::npos);
+}
+
 // the room's ball in MuJoCo: free flight matches the parabola (and the seed engine as dt -> 0);
 // the bounce's coefficient of restitution (docs/SEED002.md)
 TEST(RoomBall, FreeFlightAndRestitution) {

@@ -375,11 +375,12 @@ void CatchingPlugin::PublishFeedback(double, OperatorFeedback& fb) const {
 void CatchingPlugin::AddOverlays(render::OverlayList& o) const {
   using render::Rgba;
   const Pose& WB = X_World_Base_;
-  // the predicted path (yellow), every 5th sample
+  // the predicted path (yellow), about 40 ms a segment
   const auto& path = *path_;
+  const int step = config_.seed_mode ? 3 : 10;
   if (InFlight(supervisor_.Ball()))
-    for (int k = 5; k < path.count; k += 5)
-      o.segments.push_back({WB * path.samples[static_cast<size_t>(k - 5)].p_m, WB * path.samples[static_cast<size_t>(k)].p_m, 2.0,
+    for (int k = step; k < path.count; k += step)
+      o.segments.push_back({WB * path.samples[static_cast<size_t>(k - step)].p_m, WB * path.samples[static_cast<size_t>(k)].p_m, 2.0,
                             render::OverlaySegment::Shape::kLine, Rgba{1.0f, 0.9f, 0.1f, 1}});
   // the interception point (green while committed)
   if (commander_->Committed())
@@ -390,7 +391,7 @@ void CatchingPlugin::AddOverlays(render::OverlayList& o) const {
   const Vec3 ball_Base = WB.inverse() * (X_World_Seed_ * in_.ball_prev_m);
   const double phi = std::atan2(ball_Base.y(), ball_Base.x());
   const Vec3 radial(std::cos(phi), std::sin(phi), 0);
-  constexpr int kSegments = 48;
+  constexpr int kSegments = 32;
   const Rgba torus_rgba{0.3f, 0.6f, 1.0f, 1};
   for (double side : {1.0, -1.0}) {
     const Vec3 c = side * t.A_m * radial + Vec3(0, 0, t.shoulder_height_m);
