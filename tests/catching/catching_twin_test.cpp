@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "plugins/overlay_source.h"
 #include "scenario/trial.h"
 #include "seeds/seed002/pure/ball_motion.h"
 #include "seeds/seed002/pure/state_machines.h"
@@ -145,6 +146,31 @@ TEST(Catching, BadParametersNameTheKeyAndValue) {
   EXPECT_NE(message({"plugins.0.loop_period_s=0.005"}).find("whole number of robot cycles"), std::string::npos);
   EXPECT_NE(message({"plugins.0.wobble=1"}).find("wobble"), std::string::npos);
   EXPECT_NE(message({"robot.id=ur5", "scene=models/scenes/ur5_scene.xml"}).find("needs the KR6"), std::string::npos);
+}
+
+// mid-flight (the trial cut at 0.5 s): the predicted path, the interception point, eq. 3's torus
+// (section circles and equator), the detection spheres and the machines' states as text
+TEST(Catching, OverlaysShowPathInterceptionTorusAndStates) {
+  Trial t(LoadScenario("scenarios/catching_launch.yaml", {"duration_s=0.5", "expect_termination=duration", "checks={}"}));
+  const TrialResult r = t.Run();
+  ASSERT_TRUE(r.success) << Why(r);
+  const OverlaySource* src = nullptr;
+  for (Plugin* p : t.Plugins())
+    if (auto* o = dynamic_cast<const OverlaySource*>(p)) src = o;
+  ASSERT_NE(src, nullptr);
+  render::OverlayList o;
+  src->AddOverlays(o);
+  ASSERT_EQ(o.texts.size(), 1u);
+  EXPECT_NE(o.texts[0].text.find("ball 0  robot 0_try_catch"), std::string::npos) << o.texts[0].text;
+  // the yellow path: one segment per 10 samples of 4 ms up to the ground
+  int path = 0, torus = 0;
+  for (const auto& s : o.segments) (s.rgba[0] == 1.0f && s.rgba[1] > 0.8f ? path : torus) += 1;
+  EXPECT_GT(path, 5);
+  EXPECT_GE(torus, 32 + 32) << "equator and at least one section circle";
+  // the interception point (green) at the committed point, plus 3 detection spheres
+  ASSERT_EQ(o.spheres.size(), 4u);
+  EXPECT_GT(o.spheres[0].rgba[1], 0.8f);
+  EXPECT_NEAR(o.spheres[0].radius_m, 0.05, 1e-12);
 }
 
 // the room's ball in MuJoCo: free flight matches the parabola (and the seed engine as dt -> 0);
