@@ -21,8 +21,9 @@
   0.003 m (carpet-like floor, so a rolling ball comes to rest).
 
   The virtual hands: mocap bodies moved by the catching plugin from the operator's tracked hands,
-  visual only. Their detection spheres (and the gripper's) are plugin parameters, invisible as in
-  the text; overlays can show them.
+  visual only and transparent here: teletwin's frames are drawn from qpos alone, which holds no
+  mocap positions, so the plugin draws the hands as overlays where it has put them. Their detection
+  spheres (and the gripper's) are plugin parameters, invisible as in the text; overlays show them.
 -->
 <mujoco model="kr6_catching">
   <include file="../robots/kr6.xml"/>
@@ -42,7 +43,7 @@
     <material name="wood_floor" texture="wood" texuniform="true" texrepeat="4 4" reflectance="0.05"/>
     <material name="wood_wall" texture="wood" texuniform="true" texrepeat="3 3"/>
     <material name="ball" rgba="0.85 0.95 0.2 1"/>
-    <material name="hand" rgba="0.95 0.75 0.6 0.9"/>
+    <material name="hand" rgba="0.95 0.75 0.6 0"/>
   </asset>
 
   <worldbody>

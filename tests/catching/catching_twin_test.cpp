@@ -171,6 +171,7 @@ TEST(Catching, OverlaysShowPathInterceptionTorusAndStates) {
   ASSERT_EQ(o.spheres.size(), 4u);
   EXPECT_GT(o.spheres[0].rgba[1], 0.8f);
   EXPECT_NEAR(o.spheres[0].radius_m, 0.05, 1e-12);
+  EXPECT_EQ(o.boxes.size(), 2u) << "the two virtual hands";
 }
 
 // the room's ball in MuJoCo: free flight matches the parabola (and the seed engine as dt -> 0);

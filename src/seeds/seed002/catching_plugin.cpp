@@ -410,6 +410,11 @@ void CatchingPlugin::AddOverlays(render::OverlayList& o) const {
                           WB * Vec3(r * std::cos(a1), r * std::sin(a1), t.shoulder_height_m), 1.5,
                           render::OverlaySegment::Shape::kLine, torus_rgba});
   }
+  // the virtual hands: frames are drawn from qpos alone, which does not hold mocap bodies, so the
+  // hands are drawn here (palms, skin-coloured) where the plugin has put them
+  for (int i = 0; i < 2; ++i)
+    o.boxes.push_back({X_World_Seed_ * hand_seed_[static_cast<size_t>(i)], X_World_Seed_.linear(), Vec3(0.045, 0.05, 0.015),
+                       Rgba{0.95f, 0.75f, 0.6f, 1}});
   // the detection spheres (invisible in the seed; shown faintly here)
   for (int i = 0; i < 2; ++i)
     o.spheres.push_back({X_World_Seed_ * hand_seed_[static_cast<size_t>(i)], config_.supervisor.hand_sphere_radius_m,
