@@ -48,14 +48,6 @@ void ReadHapticParams(YamlMap& root, const YamlSource* src, const std::string& p
   if (auto mp = root.Map("mapping")) {
     ReadRotationRows(*mp, "R", c.mapping.R_Slave_Master);
     std::vector<double> v;
-        row.Numbers("row", v, 3, -1, 1);
-        for (int j = 0; j < 3; ++j) c.mapping.R_Slave_Master(i, j) = v[j];
-      }
-      const Mat3& M = c.mapping.R_Slave_Master;
-      if (!(M * M.transpose()).isIdentity(1e-9) || M.determinant() < 0)
-        mp->Fail("R", "is not a rotation matrix (orthonormal, determinant +1)");
-    }
-    std::vector<double> v;
     mp->Numbers("C_M_m", v, 3, -10, 10);
     if (!v.empty()) c.mapping.p_Master_center_m = Vec3(v[0], v[1], v[2]);
     v.clear();
@@ -229,7 +221,8 @@ std::vector<TrialRecord> RunPouring(const ExperimentOptions& o, const Registry& 
         r.metrics["mode_order"] = static_cast<double>(std::find(order.begin(), order.end(), mode) - order.begin() + 1);
         if (!o.quiet)
           std::fprintf(stderr, "subject %d mode %s trial %d: %s, %.2f s, %.2f mL in B\n", s + 1, mode.c_str(), t + 1,
-                       r.success ? "success" : r.failure.c_str(), r.time_s, r.metrics["pour.volume_b_ml"]);
+                       r.success ? "success" : r.failure.c_str(), r.time_s,
+                       r.metrics.count("pour.volume_b_ml") ? r.metrics.at("pour.volume_b_ml") : std::nan(""));
         records.push_back(std::move(r));
       }
     }
