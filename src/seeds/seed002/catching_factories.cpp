@@ -175,8 +175,8 @@ std::vector<TrialRecord> RunCatching(const ExperimentOptions& o, const Registry&
       r.trial = i;
       r.seed = TrialSeed(o.seed, "catching", 0, i);
       std::vector<std::string> sets = o.overrides;
+      // the thrower draws from its own stream of the trial seed: --set seed=SEED reproduces the throw
       sets.push_back("seed=" + std::to_string(r.seed));
-      sets.push_back("operator.seed=" + std::to_string(Mix64(r.seed ^ HashName("thrower"))));
       sets.push_back(std::string("plugins.0.mode=") + mode);
       Trial trial(LoadScenario(file, sets), registry);
       const TrialResult res = trial.Run();
