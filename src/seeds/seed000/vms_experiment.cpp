@@ -37,7 +37,9 @@ TrialRecord RunVmsPositioningTrial(const std::string& case_id, int subject, int 
   r.case_id = case_id;
   r.subject = subject;
   r.trial = attempt;
-  r.seed = TrialSeed(o.seed, case_id, subject, attempt);
+  // common random numbers: subject s's attempt a draws the same in every case (issue 16's paired
+  // comparisons), so a difference between cases is the case's
+  r.seed = PairedTrialSeed(o.seed, subject, attempt);
   std::vector<std::string> sets;
   sets.push_back("seed=" + std::to_string(r.seed));
   sets.push_back(prefix + "subject=" + std::to_string(subject));
@@ -74,6 +76,12 @@ ExperimentInfo VmsPositioningExperiment() {
       }
     return out;
   };
+  // section 4.2.2's comparisons (docs/SEED000.md, cases): obstacles not drawn against drawn (1-4
+  // vs 1-2 without the fixture, 1-3 vs 1-1 with it), the fixture (1-1 vs 1-2), the keyboard and
+  // the teach box against the VMS (1-5, 1-6 vs 1-4), and the remote site against the near one
+  // (2-1 vs 1-1, 2-2 vs 1-2, 2-3 vs 1-5)
+  info.paired = {{"1-4", "1-2"}, {"1-1", "1-2"}, {"1-3", "1-1"}, {"1-5", "1-4"}, {"1-6", "1-4"},
+                 {"2-1", "1-1"}, {"2-2", "1-2"}, {"2-3", "1-5"}};
   return info;
 }
 
