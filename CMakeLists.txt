@@ -12,6 +12,9 @@ endif()
 
 option(TELETWIN_BUILD_TESTS "build the GoogleTest suite" ON)
 option(TELETWIN_BUILD_BENCH "build the Google Benchmark targets" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (docs/RELIABILITY.md); tests run
+# with the committed LeakSanitizer suppressions (tests/sanitizers/lsan.supp: Mesa's llvmpipe only)
+option(TELETWIN_SANITIZE "build with -fsanitize=address,undefined" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -30,6 +33,16 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(TELETWIN_SANITIZE)
+  set(TELETWIN_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${TELETWIN_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+  # what a test process (and the teletwin it starts) runs with
+  set(TELETWIN_SANITIZE_ENV
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0"
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0"
+      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
 
 set(TELETWIN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/teletwin_version.h @ONLY)

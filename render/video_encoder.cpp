@@ -59,7 +59,17 @@ VideoEncoder::VideoEncoder(const VideoEncoderOptions& options) : options_(option
                       std::to_string(options.height) +
                       " is invalid; H.264 yuv420p needs positive even width and height");
   }
-  if (options.fps <= 0) throw RenderError("video '" + path + "': fps must be positive, got " + std::to_string(options.fps));
+  if (options.width > kMaxVideoSidePx || options.height > kMaxVideoSidePx)
+    throw RenderError("video '" + path + "': size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                      " is beyond " + std::to_string(kMaxVideoSidePx) + " px a side");
+  if (options.fps <= 0 || options.fps > kMaxVideoFps)
+    throw RenderError("video '" + path + "': fps must be in 1.." + std::to_string(kMaxVideoFps) + ", got " + std::to_string(options.fps));
+  const long long blocks = static_cast<long long>((options.width + 15) / 16) * ((options.height + 15) / 16) * options.fps;
+  if (blocks > kMaxMacroblocksPerSecond)
+    throw RenderError("video '" + path + "': " + std::to_string(options.width) + "x" + std::to_string(options.height) + " at " +
+                      std::to_string(options.fps) + " fps is " + std::to_string(blocks) +
+                      " macroblocks per second, beyond H.264 level 6.2's " + std::to_string(kMaxMacroblocksPerSecond) +
+                      "; lower the size or the frame rate");
   if (options.threads <= 0) throw RenderError("video '" + path + "': threads must be positive");
   // libav opens the temporary file by name (avio_open); AtomicFile removes it unless committed
   try {

@@ -27,6 +27,13 @@ struct SwsContext;
 
 namespace teletwin::render {
 
+// the limits every video is checked against before anything is allocated (docs/RELIABILITY.md):
+// a side of at most 7680 px, 1..240 fps, and a macroblock rate within H.264 level 6.2
+// (16,711,680 16x16 blocks per second; libx264 refuses more, and used to be asked again and again)
+inline constexpr int kMaxVideoSidePx = 7680;
+inline constexpr int kMaxVideoFps = 240;
+inline constexpr long long kMaxMacroblocksPerSecond = 16'711'680;
+
 // encoder settings; width and height must be even (yuv420p)
 struct VideoEncoderOptions {
   std::string path;                // output .mp4

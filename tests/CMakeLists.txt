@@ -10,6 +10,12 @@ foreach(dir ${test_dirs})
   if(NOT srcs)
     continue()
   endif()
+  # the allocation counter replaces malloc and operator new, which AddressSanitizer owns: that
+  # suite is not built in a sanitizer build (it is not counted as passing either)
+  if(TELETWIN_SANITIZE AND suite STREQUAL "alloc")
+    message(STATUS "TELETWIN_SANITIZE: tests/alloc is not built (it replaces malloc)")
+    continue()
+  endif()
   add_executable(tests_${suite} ${srcs})
   target_link_libraries(tests_${suite} PRIVATE ${teletwin_layers} GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(tests_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -20,11 +26,13 @@ foreach(dir ${test_dirs})
   add_dependencies(tests_${suite} teletwin)
   target_link_libraries(tests_${suite} PRIVATE PkgConfig::LIBAV)
   gtest_discover_tests(tests_${suite} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${TELETWIN_SANITIZE_ENV}")
 endforeach()
 
 # the installed package works for a user's own CMake project
+# (a sanitizer build's consumer is built with the same flags)
+string(JOIN " " consumer_flags ${TELETWIN_SANITIZE_FLAGS})
 add_test(NAME install.find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/install_check)
-set_tests_properties(install.find_package PROPERTIES TIMEOUT 600)
+                 ${CMAKE_CURRENT_BINARY_DIR}/install_check "${consumer_flags}")
+set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 ENVIRONMENT "${TELETWIN_SANITIZE_ENV}")

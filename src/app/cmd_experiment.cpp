@@ -6,6 +6,7 @@
 #include "args.h"
 #include "command.h"
 #include "scenario/experiment.h"
+#include "scenario/trial.h"
 
 namespace teletwin::app {
 namespace {
@@ -22,8 +23,14 @@ int RunExperiment(const std::vector<std::string>& argv) {
   const ExperimentInfo* experiment = registry.Experiment(name);
   if (!experiment) throw UsageError("unknown experiment '" + name + "'");
   ExperimentOptions o;
-  if (auto v = a.Int("--subjects")) o.subjects = static_cast<int>(*v);
-  if (auto v = a.Int("--trials")) o.trials = static_cast<int>(*v);
+  // the usage marks them as required: an experiment's size is the user's choice, never a default
+  for (const char* required : {"--subjects", "--trials"})
+    if (!a.Value(required)) throw UsageError(std::string(required) + " N is required");
+  for (const char* opt : {"--subjects", "--trials"}) {
+    const long long v = *a.Int(opt);
+    if (v < 1 || v > 1000) throw UsageError(std::string(opt) + " must be in 1..1000, got " + std::to_string(v));
+    (std::string(opt) == "--subjects" ? o.subjects : o.trials) = static_cast<int>(v);
+  }
   if (auto v = a.Int("--seed")) {
     if (*v < 0) throw UsageError("--seed must be >= 0");
     o.seed = static_cast<uint64_t>(*v);
@@ -31,6 +38,11 @@ int RunExperiment(const std::vector<std::string>& argv) {
   if (o.subjects < 1 || o.subjects > 1000) throw UsageError("--subjects must be in 1..1000, got " + std::to_string(o.subjects));
   if (o.trials < 1 || o.trials > 1000) throw UsageError("--trials must be in 1..1000, got " + std::to_string(o.trials));
   o.out_dir = a.ValueOr("--out", "results/" + name);
+  try {
+    CheckOutputFolder(o.out_dir);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--out: ") + e.what());
+  }
   o.overrides = a.All("--set");
   o.quiet = a.Flag("--quiet");
   const auto records = experiment->run(o, registry);

@@ -1,6 +1,7 @@
 // `teletwin inspect ROBOT [--q DEG,DEG,...] [--json]`: joints, ranges, speed limits and the
 // flange pose in the robot's base frame for the given angles.
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -36,14 +37,19 @@ int RunInspect(const std::vector<std::string>& argv) {
     view.ReadJoints(d.get(), q, qd);
   }
   if (auto text = a.Value("--q")) {
+    // decimal numbers separated by commas: an empty item (a trailing comma), hex, inf and nan are errors
     std::vector<double> vals;
-    std::stringstream ss(*text);
-    for (std::string item; std::getline(ss, item, ',');) {
-      char* end = nullptr;
-      const double v = std::strtod(item.c_str(), &end);
-      if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v))
-        throw UsageError("--q item " + std::to_string(vals.size() + 1) + " is not a number: '" + item + "'");
+    size_t begin = 0;
+    while (true) {
+      const size_t comma = text->find(',', begin);
+      const std::string item = text->substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+      double v = 0;
+      const auto [p, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+      if (item.empty() || ec != std::errc() || p != item.data() + item.size() || !std::isfinite(v))
+        throw UsageError("--q item " + std::to_string(vals.size() + 1) + " is not a decimal number of degrees: '" + item + "'");
       vals.push_back(v);
+      if (comma == std::string::npos) break;
+      begin = comma + 1;
     }
     if (static_cast<int>(vals.size()) != n)
       throw UsageError("--q has " + std::to_string(vals.size()) + " angles, " + info.id + " has " + std::to_string(n) + " joints");

@@ -20,25 +20,11 @@ int RunRender(const std::vector<std::string>& args) {
   Args a(argv, VideoValueOptions(), {}, {"--camera"});
   if (a.Positional().size() != 1) throw UsageError("expected one TRAJECTORY_LOG (a trajectory.csv)");
   const std::string log = a.Positional()[0];
-  const std::string video = a.ValueOr("--video", "");
+  const std::string video = VideoPath(a);
   if (video.empty() && stills.empty()) throw UsageError("nothing to render: give --video FILE.mp4 and/or --frame T FILE.png");
   // the settings the run used, when its result.json is beside the log
   VideoSettings s;
-  const fs::path result = fs::path(log).parent_path() / "result.json";
-  if (fs::exists(result)) {
-    std::ifstream in(result);
-    const auto j = nlohmann::json::parse(in, nullptr, false);
-    if (!j.is_discarded() && j.contains("render")) {
-      const auto& r = j["render"];
-      s.cameras = r.value("cameras", s.cameras);
-      if (r.contains("size")) {
-        s.width = r["size"][0].get<int>();
-        s.height = r["size"][1].get<int>();
-      }
-      s.fps = r.value("fps", s.fps);
-      s.quality = r.value("quality", s.quality);
-    }
-  }
+  ReadRecordedVideoSettings((fs::path(log).parent_path() / "result.json").string(), s);
   ApplyVideoArgs(a, s);
   const nlohmann::json info = RenderTrajectory(log, s, video, stills);
   for (const auto& v : info["videos"])

@@ -1,6 +1,8 @@
 // `teletwin run SCENARIO [--out DIR] [--seed N] [--set key=value ...]` and `teletwin suite`.
 
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -43,9 +45,20 @@ int RunRun(const std::vector<std::string>& args) {
   ScenarioConfig config = LoadScenario(UserPath(file), Overrides(a));
   ApplyVideoArgs(a, config.video);
   const std::string out = a.ValueOr("--out", "results/" + config.name);
+  const std::string video = VideoPath(a);
+  for (const auto& st : stills)
+    if (st.time_s > config.duration_s)
+      throw UsageError("--frame " + std::to_string(st.time_s) + " " + st.path + ": the trial lasts " +
+                       std::to_string(config.duration_s) + " s (duration_s)");
   Trial trial(config);
-  const std::string video = a.ValueOr("--video", "");
   if (!video.empty() || !stills.empty()) trial.EnableVideo(video, stills);
+  // the results folder takes files, before the trial runs
+  try {
+    CheckOutputFolder(out);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--out: ") + e.what());
+  }
+  trial.ReportProgress(true);
   TrialResult r = trial.Run();
   const std::string path = WriteOutputs(trial, r, out);
   PrintSummary(r, path);
@@ -56,30 +69,47 @@ int RunSuite(const std::vector<std::string>& argv) {
   Args a(argv, {"--out", "--seed"}, {}, {"--set"});
   if (!a.Positional().empty()) throw UsageError("suite takes no positional arguments");
   const std::string out = a.ValueOr("--out", "results/suite");
+  try {
+    CheckOutputFolder(out);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--out: ") + e.what());
+  }
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(DataPath("scenarios")))
     if (e.path().extension() == ".yaml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   nlohmann::json summary = nlohmann::json::array();
-  int failed = 0, ran = 0;
+  int failed = 0, ran = 0, broken = 0;
+  std::map<std::string, std::string> names;  // scenario name -> its file: one results folder each
   for (const auto& f : files) {
-    ScenarioConfig config = LoadScenario(f, Overrides(a));
-    if (!config.suite_default) continue;
-    ++ran;
-    Trial trial(config);
-    // one trial per seed system comes with a video (`video: {in_suite: true}`)
-    if (config.video.in_suite) trial.EnableVideo((fs::path(out) / config.name / "video.mp4").string());
-    TrialResult r = trial.Run();
-    const std::string path = WriteOutputs(trial, r, (fs::path(out) / config.name).string());
-    PrintSummary(r, path);
-    failed += !r.success;
-    summary.push_back({{"scenario", r.scenario}, {"success", r.success}, {"termination", r.outcome.reason},
-                       {"result", fs::relative(path, out).string()}});
+    // a broken scenario is named, counted and recorded; the suite goes on with the next one
+    try {
+      ScenarioConfig config = LoadScenario(f, Overrides(a));
+      if (!config.suite_default) continue;
+      if (auto [it, fresh] = names.emplace(config.name, f); !fresh)
+        throw ConfigError(f + ": scenario name '" + config.name + "' is also the name of " + it->second +
+                          "; both would write " + (fs::path(out) / config.name).string());
+      ++ran;
+      Trial trial(config);
+      // one trial per seed system comes with a video (`video: {in_suite: true}`)
+      if (config.video.in_suite) trial.EnableVideo((fs::path(out) / config.name / "video.mp4").string());
+      trial.ReportProgress(true);
+      TrialResult r = trial.Run();
+      const std::string path = WriteOutputs(trial, r, (fs::path(out) / config.name).string());
+      PrintSummary(r, path);
+      failed += !r.success;
+      summary.push_back({{"scenario", r.scenario}, {"file", f}, {"success", r.success}, {"termination", r.outcome.reason},
+                         {"result", fs::relative(path, out).string()}});
+    } catch (const std::exception& e) {
+      ++broken;
+      std::fprintf(stderr, "teletwin suite: %s: error: %s\n", f.c_str(), e.what());
+      summary.push_back({{"file", f}, {"success", false}, {"error", e.what()}});
+    }
   }
-  fs::create_directories(out);  // (no trial may have run)
-  WriteFileAtomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
-  std::printf("suite: %d scenarios, %d failed; results in %s\n", ran, failed, out.c_str());
-  return failed ? 1 : 0;
+  WriteFileAtomically((fs::path(out) / "summary.json").string(),
+                      summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  std::printf("suite: %d scenarios run, %d failed, %d could not run; results in %s\n", ran, failed, broken, out.c_str());
+  return failed || broken ? 1 : 0;
 }
 
 const CommandRegistrar kRun({"run", "run one scenario headless; writes DIR/result.json and DIR/trajectory.csv",

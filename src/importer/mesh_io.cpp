@@ -22,6 +22,8 @@ namespace {
 
 // MuJoCo 2.2 refuses STL files with more faces than this (user_mesh.cc)
 constexpr size_t kMaxStlFaces = 200000;
+// the largest mesh file LoadMeshFile reads (checked before assimp allocates for it)
+constexpr uintmax_t kMaxMeshFileBytes = 64u << 20;
 
 // reads the COLLADA <up_axis> from the file text; assimp 5.2 does not report it in the metadata
 std::string ColladaUpAxis(const std::string& path) {
@@ -64,6 +66,17 @@ void AtomicWrite(const std::string& path, const std::string& bytes) {
 }  // namespace
 
 TriMesh LoadMeshFile(const std::string& path, const Vec3& scale, MeshFileInfo* info) {
+  // refused before assimp allocates for it (a 125 MB mesh took 5 GB and 100 s)
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw std::runtime_error("mesh '" + path + "' is not a regular file");
+    const auto bytes = fs::file_size(path, ec);
+    if (!ec && bytes > kMaxMeshFileBytes)
+      throw std::runtime_error("mesh '" + path + "' has " + std::to_string(bytes) + " bytes; teletwin imports meshes of at most " +
+                               std::to_string(kMaxMeshFileBytes) + " bytes (MuJoCo takes at most " + std::to_string(kMaxStlFaces) +
+                               " faces per mesh: decimate it first)");
+  }
   Assimp::Importer importer;
   // the up axis is applied below as a rotation to z-up; assimp would rotate to its own y-up
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
@@ -114,6 +127,9 @@ TriMesh LoadMeshFile(const std::string& path, const Vec3& scale, MeshFileInfo* i
     if (file_info.up_axis == "X") R_ZupFile = Mat3(Eigen::AngleAxisd(-std::numbers::pi / 2, Vec3::UnitY()));
   }
   for (Vec3& v : mesh.vertices_m) v = (R_ZupFile * v * extra_scale).cwiseProduct(scale);
+  for (size_t i = 0; i < mesh.vertices_m.size(); ++i)
+    if (!mesh.vertices_m[i].allFinite())
+      throw std::runtime_error("mesh '" + path + "': vertex " + std::to_string(i) + " is not finite (NaN or infinity)");
   // a mirroring scale flips the winding; restore outward normals
   if (scale.x() * scale.y() * scale.z() < 0.0)
     for (auto& f : mesh.faces) std::swap(f[1], f[2]);

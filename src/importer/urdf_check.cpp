@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <optional>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -12,6 +14,9 @@
 
 namespace teletwin::importer {
 namespace {
+
+// a URDF is text describing links and joints; its meshes are separate files
+constexpr uintmax_t kMaxUrdfBytes = 32u << 20;
 
 // attributes that hold numbers (one or several separated by spaces) anywhere in a URDF
 const std::set<std::string> kNumericAttributes = {
@@ -67,6 +72,39 @@ class Checker {
       CheckNumbers(c, owner);
   }
 
+  // a number attribute already checked by CheckNumbers (absent: nullopt)
+  static std::optional<double> Attr(const TiXmlElement* e, const char* name) {
+    if (!e || !e->Attribute(name)) return std::nullopt;
+    return std::strtod(e->Attribute(name), nullptr);
+  }
+
+  // a link's mass and principal moments cannot be negative (a URDF that says so is wrong, not a
+  // link without inertia)
+  void CheckPhysical(const TiXmlElement* link, const std::string& name) const {
+    for (const TiXmlElement* in = link->FirstChildElement("inertial"); in; in = in->NextSiblingElement("inertial")) {
+      const TiXmlElement* mass = in->FirstChildElement("mass");
+      if (auto m = Attr(mass, "value"); m && *m < 0)
+        Fail(mass, "link '" + name + "' <mass value='" + mass->Attribute("value") + "'>: a mass cannot be negative");
+      const TiXmlElement* inertia = in->FirstChildElement("inertia");
+      for (const char* k : {"ixx", "iyy", "izz"})
+        if (auto v = Attr(inertia, k); v && *v < 0)
+          Fail(inertia, "link '" + name + "' <inertia " + k + "='" + inertia->Attribute(k) + "'>: a moment of inertia cannot be negative");
+    }
+  }
+
+  // a joint's effort and velocity limits cannot be negative, nor lower above upper
+  void CheckLimits(const TiXmlElement* joint, const std::string& name) const {
+    const TiXmlElement* limit = joint->FirstChildElement("limit");
+    if (!limit) return;
+    for (const char* k : {"effort", "velocity"})
+      if (auto v = Attr(limit, k); v && *v < 0)
+        Fail(limit, "joint '" + name + "' <limit " + k + "='" + limit->Attribute(k) + "'>: a " + k + " limit cannot be negative");
+    const auto lo = Attr(limit, "lower"), hi = Attr(limit, "upper");
+    if (lo && hi && *lo > *hi)
+      Fail(limit, "joint '" + name + "' <limit lower='" + limit->Attribute("lower") + "' upper='" + limit->Attribute("upper") +
+                      "'>: lower is above upper");
+  }
+
   void CollectUnsupported(const TiXmlElement* e, const std::string& owner, UrdfCheckReport& report) const {
     for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
       if (kUnsupportedChildren.count(c->Value()))
@@ -79,6 +117,11 @@ class Checker {
   UrdfCheckReport Run() {
     namespace fs = std::filesystem;
     if (!fs::exists(path_)) throw ImportError("URDF file '" + path_ + "' does not exist");
+    std::error_code ec;
+    if (!fs::is_regular_file(path_, ec)) throw ImportError("URDF file '" + path_ + "' is not a regular file (a folder?)");
+    if (fs::file_size(path_, ec) > kMaxUrdfBytes)
+      throw ImportError(path_ + ": the file has " + std::to_string(fs::file_size(path_, ec)) + " bytes; teletwin reads URDF files of at most " +
+                        std::to_string(kMaxUrdfBytes) + " bytes (meshes are separate files)");
     TiXmlDocument doc(path_);
     if (!doc.LoadFile())
       throw ImportError(path_ + ":" + std::to_string(doc.ErrorRow()) + ": not well-formed XML: " +
@@ -109,11 +152,13 @@ class Checker {
       if (tag == "link") {
         const std::string name = unique_name(e, link_rows, "link");
         CheckNumbers(e, "link '" + name + "'");
+        CheckPhysical(e, name);
         CollectUnsupported(e, "link '" + name + "'", report);
       } else if (tag == "joint") {
         const std::string name = unique_name(e, joint_rows, "joint");
         report.joint_order.emplace(name, static_cast<int>(report.joint_order.size()));
         CheckNumbers(e, "joint '" + name + "'");
+        CheckLimits(e, name);
         CollectUnsupported(e, "joint '" + name + "'", report);
         joints.push_back(e);
       } else if (tag == "material") {

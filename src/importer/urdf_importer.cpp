@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <map>
 #include <numbers>
 #include <set>
@@ -176,25 +177,41 @@ class Importer {
     // materials first (visual geoms refer to them)
     for (const auto& [name, material] : model_->materials_) MaterialName(material);
 
+    // Everything is checked on staged copies beside the targets (hidden names), and only a model
+    // and scene that MuJoCo loads replace what is at --out and the scene path: a failed import
+    // leaves both as they were.
+    const std::string tag = ".import-" + std::to_string(::getpid()) + ".xml";
+    const fs::path staged_model = out_dir_ / ("." + out.filename().string() + tag);
+    const fs::path staged_scene = scene.parent_path() / ("." + scene.filename().string() + tag);
+    struct RemoveStaged {
+      std::vector<fs::path> files;
+      ~RemoveStaged() {
+        std::error_code ec;
+        for (const auto& f : files) fs::remove(f, ec);
+      }
+    } cleanup{{staged_model, staged_scene}};
     // pass 1 with the effort rule only, then the servos tuned on the inertia MuJoCo computes
-    AtomicWriteText(out, Emit(root));
-    TuneServos(out);
-    AtomicWriteText(out, Emit(root));
-    AtomicWriteText(scene, SceneXml(out, scene));
+    AtomicWriteText(staged_model, Emit(root));
+    TuneServos(staged_model, out);
+    const std::string model_xml = Emit(root);
+    AtomicWriteText(staged_model, model_xml);
+    AtomicWriteText(staged_scene, SceneXml(staged_model, scene));
 
     // verify with MuJoCo itself
-    for (const fs::path& file : {out, scene}) {
+    const std::pair<fs::path, fs::path> checks[] = {{staged_model, out}, {staged_scene, scene}};
+    for (const auto& [file, target] : checks) {
       try {
         ModelPtr m = LoadModel(file.string());
         const int nu = static_cast<int>(result_.arm_joints.size()) + (result_.gripper_joint.empty() ? 0 : 1);
         if (m->nu != nu)
-          throw ImportError("MuJoCo loaded " + file.string() + " with " + std::to_string(m->nu) +
-                            " actuators, expected " + std::to_string(nu));
+          throw ImportError("MuJoCo loaded " + target.string() + " with " + std::to_string(m->nu) +
+                            " actuators, expected " + std::to_string(nu) + "; nothing was written at " + target.string());
       } catch (const MujocoError& e) {
-        throw ImportError(std::string("the written model does not load in MuJoCo ") + MujocoVersion() +
-                          ": " + e.what());
+        throw ImportError(NotLoaded(file, target, e.what()));
       }
     }
+    AtomicWriteText(out, model_xml);
+    AtomicWriteText(scene, SceneXml(out, scene));
     return result_;
   }
 
@@ -212,14 +229,25 @@ class Importer {
     return Compose(bodies.str());
   }
 
+  // why the model for `target` cannot be used, in words that name the file and keep MuJoCo's reason
+  static std::string NotLoaded(const fs::path& staged, const fs::path& target, std::string why) {
+    const std::string prefix = "cannot load model ";
+    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    // MuJoCo names the staged copy; the user knows the target
+    for (size_t at; (at = why.find(staged.string())) != std::string::npos;) why.replace(at, staged.string().size(), target.string());
+    // MuJoCo's mesh compiler passes Qhull's own codes (QH6154: a flat or degenerate mesh)
+    if (why.find("QH6154") != std::string::npos || why.find("qhull") != std::string::npos || why.find("Qhull") != std::string::npos)
+      why += " (a collision mesh is flat or degenerate, so no convex hull exists: use --collision primitives or fix the mesh)";
+    return "the model for " + target.string() + " does not load in MuJoCo " + MujocoVersion() + ", so nothing was written there: " + why;
+  }
+
   // kp capped by the joint-space inertia at home, and critical servo damping (see the header)
-  void TuneServos(const fs::path& file) {
+  void TuneServos(const fs::path& file, const fs::path& target) {
     ModelPtr m;
     try {
       m = LoadModel(file.string());
     } catch (const MujocoError& e) {
-      throw ImportError(std::string("the written model does not load in MuJoCo ") + MujocoVersion() +
-                        ": " + e.what());
+      throw ImportError(NotLoaded(file, target, e.what()));
     }
     DataPtr d = MakeData(m.get());
     const int key = mj_name2id(m.get(), mjOBJ_KEY, "home");

@@ -32,19 +32,22 @@ std::unique_ptr<Plugin> MakeJointWaypoints(const PluginSpec& spec, TrialContext&
   const YAML::Node wps = p.Raw("waypoints_deg");
   if (!wps.IsDefined() || !wps.IsSequence() || wps.size() == 0)
     p.Fail("waypoints_deg", "expected a non-empty list of joint vectors in degrees, got '" + NodeText(wps) + "'");
-  for (size_t i = 0; i < wps.size(); ++i) {
-    // each waypoint is read like a key of its own, so errors name plugins.N.waypoints_deg.I
-    YAML::Node holder;
-    holder["w"] = wps[i];
-    YamlMap one(holder, &ctx.scenario.source, spec.key + ".waypoints_deg." + std::to_string(i));
-    std::vector<double> q_deg;
-    one.Numbers("w", q_deg, info.joint_names.size(), -3600, 3600);
+  if (wps.size() > kMaxYamlListItems)
+    p.Fail("waypoints_deg", std::to_string(wps.size()) + " waypoints; at most " + std::to_string(kMaxYamlListItems) + " are read");
+  c.waypoints_rad.reserve(wps.size());
+  size_t i = 0;
+  // each waypoint is read like a key of its own, so errors name plugins.N.waypoints_deg.I; read in
+  // place (copying a node into another document merges the whole file's memory: quadratic)
+  for (auto it = wps.begin(); it != wps.end(); ++it, ++i) {
+    const YAML::Node w = *it;
+    const std::vector<double> q_deg = ReadNumberList(w, &ctx.scenario.source, spec.key + ".waypoints_deg." + std::to_string(i),
+                                                     info.joint_names.size(), -3600, 3600);
     VecX q(q_deg.size());
     for (size_t k = 0; k < q_deg.size(); ++k) q[k] = DegToRad(q_deg[k]);
     if (const int j = info.limits.FirstOutOfRange(q); j >= 0)
-      throw ConfigError(NodeWhere(wps[i], &ctx.scenario.source, spec.key + ".waypoints_deg") + ": key '" + spec.key +
+      throw ConfigError(NodeWhere(w, &ctx.scenario.source, spec.key + ".waypoints_deg") + ": key '" + spec.key +
                         ".waypoints_deg' item " + std::to_string(i) + ": joint " + info.joint_names[j] + " value " +
-                        NodeText(wps[i][j]) + " deg is outside the range [" +
+                        NodeText(w[j]) + " deg is outside the range [" +
                         std::to_string(RadToDeg(info.limits.lower_rad[j])) + ", " +
                         std::to_string(RadToDeg(info.limits.upper_rad[j])) + "] deg");
     c.waypoints_rad.push_back(q);
@@ -62,6 +65,8 @@ std::unique_ptr<OperatorDevice> MakeScriptedOperator(const OperatorContext& oc) 
   const YAML::Node keys = op.Raw("keyframes");
   if (!keys.IsDefined() || !keys.IsSequence() || keys.size() == 0)
     op.Fail("keyframes", "expected a non-empty list of keyframes, got '" + NodeText(keys) + "'");
+  if (keys.size() > kMaxYamlListItems)
+    op.Fail("keyframes", std::to_string(keys.size()) + " keyframes; at most " + std::to_string(kMaxYamlListItems) + " are read");
   op.Finish();
   std::vector<OperatorKeyframe> frames;
   const std::pair<const char*, Tracked> points[] = {

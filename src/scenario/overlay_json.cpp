@@ -1,5 +1,8 @@
 #include "scenario/overlay_json.h"
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace teletwin {
@@ -13,26 +16,76 @@ json M(const Mat3& R) {
 }
 json C(const Rgba& c) { return json::array({c[0], c[1], c[2], c[3]}); }
 
-const json& Field(const json& j, const char* key) {
-  if (!j.contains(key)) throw std::runtime_error(std::string("overlay entry lacks field '") + key + "'");
+// every field is checked for presence, type and range; messages name the field's path, e.g.
+// "overlays.spheres[2].r"
+[[noreturn]] void Bad(const std::string& where, const std::string& what) {
+  throw std::runtime_error("field '" + where + "': " + what);
+}
+std::string Kind(const json& j) {
+  std::string s = j.dump();
+  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  return std::string(j.type_name()) + " " + s;
+}
+const json& Field(const json& j, const std::string& at, const char* key) {
+  if (!j.is_object()) Bad(at, "expected an object, got " + Kind(j));
+  if (!j.contains(key)) Bad(at + "." + key, "missing");
   return j.at(key);
 }
-Vec3 ToV(const json& j, const char* key) {
-  const json& a = Field(j, key);
-  if (!a.is_array() || a.size() != 3) throw std::runtime_error(std::string("overlay field '") + key + "' needs 3 numbers");
-  return Vec3(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
+double Finite(const json& v, const std::string& at) {
+  if (!v.is_number()) Bad(at, "expected a number, got " + Kind(v));
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) Bad(at, "expected a finite number");
+  return x;
 }
-Mat3 ToM(const json& j, const char* key) {
-  const json& a = Field(j, key);
-  if (!a.is_array() || a.size() != 9) throw std::runtime_error(std::string("overlay field '") + key + "' needs 9 numbers");
+double Num(const json& j, const std::string& at, const char* key, double min, double max) {
+  const std::string where = at + "." + key;
+  const double x = Finite(Field(j, at, key), where);
+  if (x < min || x > max) Bad(where, "value " + std::to_string(x) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  return x;
+}
+constexpr double kBig = 1e6;  // metres: nothing drawn in a scene is farther or larger
+const json& Array(const json& j, const std::string& at, const char* key, size_t n) {
+  const json& a = Field(j, at, key);
+  if (!a.is_array() || a.size() != n) Bad(at + "." + key, "expected " + std::to_string(n) + " numbers, got " + Kind(a));
+  return a;
+}
+Vec3 ToV(const json& j, const std::string& at, const char* key) {
+  const json& a = Array(j, at, key, 3);
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) {
+    v[i] = Finite(a[i], at + "." + key + "[" + std::to_string(i) + "]");
+    if (std::abs(v[i]) > kBig) Bad(at + "." + key, "a coordinate beyond 1e6 m");
+  }
+  return v;
+}
+Mat3 ToM(const json& j, const std::string& at, const char* key) {
+  const json& a = Array(j, at, key, 9);
   Mat3 R;
-  for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = a[i].get<double>();
+  for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = Finite(a[i], at + "." + key + "[" + std::to_string(i) + "]");
+  if (!(R.transpose() * R).isApprox(Mat3::Identity(), 1e-6) || R.determinant() < 0)
+    Bad(at + "." + key, "is not a rotation matrix");
   return R;
 }
-Rgba ToC(const json& j) {
-  const json& a = Field(j, "rgba");
-  if (!a.is_array() || a.size() != 4) throw std::runtime_error("overlay field 'rgba' needs 4 numbers");
-  return {a[0].get<float>(), a[1].get<float>(), a[2].get<float>(), a[3].get<float>()};
+Rgba ToC(const json& j, const std::string& at) {
+  const json& a = Array(j, at, "rgba", 4);
+  Rgba c;
+  for (int i = 0; i < 4; ++i) {
+    const double x = Finite(a[i], at + ".rgba[" + std::to_string(i) + "]");
+    if (x < 0 || x > 1) Bad(at + ".rgba", "colour components are in [0, 1]");
+    c[i] = static_cast<float>(x);
+  }
+  return c;
+}
+int Enum(const json& j, const std::string& at, const char* key, int count) {
+  const json& v = Field(j, at, key);
+  if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= count)
+    Bad(at + "." + key, "expected a whole number in 0.." + std::to_string(count - 1) + ", got " + Kind(v));
+  return v.get<int>();
+}
+std::string Text(const json& j, const std::string& at, const char* key) {
+  const json& v = Field(j, at, key);
+  if (!v.is_string()) Bad(at + "." + key, "expected a string, got " + Kind(v));
+  return v.get<std::string>();
 }
 
 }  // namespace
@@ -55,24 +108,51 @@ json OverlaysToJson(const OverlayList& o) {
   return j;
 }
 
-OverlayList OverlaysFromJson(const json& j) {
+OverlayList OverlaysFromJson(const json& j, int nq) {
   OverlayList o;
-  auto list = [&](const char* key) -> const json& {
-    static const json empty = json::array();
-    return j.contains(key) ? j.at(key) : empty;
+  if (!j.is_object()) Bad("overlays", "expected an object, got " + Kind(j));
+  static const char* const kLists[] = {"spheres", "segments", "arrows", "boxes", "quads", "texts", "ghosts"};
+  for (const auto& [key, value] : j.items()) {
+    if (std::find_if(std::begin(kLists), std::end(kLists), [&](const char* k) { return key == k; }) == std::end(kLists))
+      Bad("overlays." + key, "unknown kind of overlay (spheres, segments, arrows, boxes, quads, texts, ghosts)");
+    if (!value.is_array()) Bad("overlays." + key, "expected a list, got " + Kind(value));
+    if (value.size() > kMaxOverlaysPerKind)
+      Bad("overlays." + key, std::to_string(value.size()) + " entries; at most " + std::to_string(kMaxOverlaysPerKind));
+  }
+  auto each = [&](const char* key, auto&& read) {
+    if (!j.contains(key)) return;
+    const json& list = j.at(key);
+    for (size_t i = 0; i < list.size(); ++i) read(list[i], std::string("overlays.") + key + "[" + std::to_string(i) + "]");
   };
-  for (const auto& s : list("spheres")) o.spheres.push_back({ToV(s, "p"), Field(s, "r").get<double>(), ToC(s)});
-  for (const auto& s : list("segments"))
-    o.segments.push_back({ToV(s, "from"), ToV(s, "to"), Field(s, "w").get<double>(),
-                          static_cast<OverlaySegment::Shape>(Field(s, "shape").get<int>()), ToC(s)});
-  for (const auto& a : list("arrows")) o.arrows.push_back({ToV(a, "tail"), ToV(a, "head"), Field(a, "w").get<double>(), ToC(a)});
-  for (const auto& b : list("boxes")) o.boxes.push_back({ToV(b, "p"), ToM(b, "R"), ToV(b, "half"), ToC(b)});
-  for (const auto& q : list("quads"))
-    o.quads.push_back({ToV(q, "p"), ToM(q, "R"), Field(q, "hx").get<double>(), Field(q, "hy").get<double>(), ToC(q)});
-  for (const auto& t : list("texts"))
-    o.texts.push_back({static_cast<OverlayText::Corner>(Field(t, "corner").get<int>()), Field(t, "text").get<std::string>(),
-                       Field(t, "text2").get<std::string>()});
-  for (const auto& g : list("ghosts")) o.ghosts.push_back({Field(g, "qpos").get<std::vector<double>>(), ToC(g)});
+  each("spheres", [&](const json& s, const std::string& at) {
+    o.spheres.push_back({ToV(s, at, "p"), Num(s, at, "r", 0, kBig), ToC(s, at)});
+  });
+  each("segments", [&](const json& s, const std::string& at) {
+    o.segments.push_back({ToV(s, at, "from"), ToV(s, at, "to"), Num(s, at, "w", 0, kBig),
+                          static_cast<OverlaySegment::Shape>(Enum(s, at, "shape", 3)), ToC(s, at)});
+  });
+  each("arrows", [&](const json& a, const std::string& at) {
+    o.arrows.push_back({ToV(a, at, "tail"), ToV(a, at, "head"), Num(a, at, "w", 0, kBig), ToC(a, at)});
+  });
+  each("boxes", [&](const json& b, const std::string& at) {
+    const Vec3 half = ToV(b, at, "half");
+    if (half.minCoeff() < 0) Bad(at + ".half", "half sizes are >= 0");
+    o.boxes.push_back({ToV(b, at, "p"), ToM(b, at, "R"), half, ToC(b, at)});
+  });
+  each("quads", [&](const json& q, const std::string& at) {
+    o.quads.push_back({ToV(q, at, "p"), ToM(q, at, "R"), Num(q, at, "hx", 0, kBig), Num(q, at, "hy", 0, kBig), ToC(q, at)});
+  });
+  each("texts", [&](const json& t, const std::string& at) {
+    o.texts.push_back({static_cast<OverlayText::Corner>(Enum(t, at, "corner", 4)), Text(t, at, "text"), Text(t, at, "text2")});
+  });
+  each("ghosts", [&](const json& g, const std::string& at) {
+    const json& q = Field(g, at, "qpos");
+    if (!q.is_array() || (nq >= 0 && q.size() != static_cast<size_t>(nq)))
+      Bad(at + ".qpos", "expected the model's " + std::to_string(nq) + " joint positions, got " + Kind(q));
+    std::vector<double> qpos;
+    for (size_t i = 0; i < q.size(); ++i) qpos.push_back(Finite(q[i], at + ".qpos[" + std::to_string(i) + "]"));
+    o.ghosts.push_back({std::move(qpos), ToC(g, at)});
+  });
   return o;
 }
 
@@ -83,16 +163,17 @@ json CameraToJson(const CameraSpec& c) {
 }
 
 CameraSpec CameraFromJson(const json& j) {
+  const std::string at = "viewpoint";
   CameraSpec c;
-  c.kind = static_cast<CameraSpec::Kind>(Field(j, "kind").get<int>());
-  c.name = Field(j, "name").get<std::string>();
-  c.lookat_World_m = ToV(j, "lookat");
-  c.distance_m = Field(j, "distance").get<double>();
-  c.azimuth_rad = Field(j, "azimuth").get<double>();
-  c.elevation_rad = Field(j, "elevation").get<double>();
-  c.p_World_cam_m = ToV(j, "p");
-  c.R_World_cam = ToM(j, "R");
-  c.fovy_rad = Field(j, "fovy").get<double>();
+  c.kind = static_cast<CameraSpec::Kind>(Enum(j, at, "kind", 5));
+  c.name = Text(j, at, "name");
+  c.lookat_World_m = ToV(j, at, "lookat");
+  c.distance_m = Num(j, at, "distance", 0, kBig);
+  c.azimuth_rad = Num(j, at, "azimuth", -kBig, kBig);
+  c.elevation_rad = Num(j, at, "elevation", -kBig, kBig);
+  c.p_World_cam_m = ToV(j, at, "p");
+  c.R_World_cam = ToM(j, at, "R");
+  c.fovy_rad = Num(j, at, "fovy", 1e-6, M_PI - 1e-6);
   return c;
 }
 

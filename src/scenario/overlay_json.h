@@ -10,10 +10,16 @@
 namespace teletwin {
 
 nlohmann::json OverlaysToJson(const render::OverlayList& overlays);
-// throws std::runtime_error naming the missing or malformed field
-render::OverlayList OverlaysFromJson(const nlohmann::json& j);
+// at most this many overlays of one kind in one frame (a live frame has a few dozen)
+inline constexpr size_t kMaxOverlaysPerKind = 100000;
+
+// checks every field for presence, type and range (finite numbers, colours in [0, 1], rotation
+// matrices, known enum values, ghosts with nq joint positions; nq < 0 skips that check); throws
+// std::runtime_error naming the field, e.g. "field 'overlays.spheres[2].r': missing"
+render::OverlayList OverlaysFromJson(const nlohmann::json& j, int nq = -1);
 
 nlohmann::json CameraToJson(const render::CameraSpec& camera);
+// the same checks; fovy in (0, pi)
 render::CameraSpec CameraFromJson(const nlohmann::json& j);
 
 }  // namespace teletwin

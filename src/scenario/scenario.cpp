@@ -1,5 +1,6 @@
 #include "scenario/scenario.h"
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -32,6 +33,17 @@ std::string DataPath(const std::string& relative) {
 
 std::string UserPath(const std::string& path) {
   return fs::exists(path) ? path : DataPath(path);
+}
+
+std::string BadOutputName(const std::string& name) {
+  if (name.empty()) return "it is empty";
+  if (name.size() > 100) return "it has " + std::to_string(name.size()) + " characters (at most 100)";
+  const auto ok = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) && static_cast<unsigned char>(c) < 0x80; };
+  if (!ok(name[0])) return "it must begin with a letter or digit";
+  for (char c : name)
+    if (!ok(c) && c != '_' && c != '-' && c != '.' && c != '+')
+      return "it may hold only letters, digits and _ - . + (it names the results folder)";
+  return "";
 }
 
 YamlMap PluginParams(const ScenarioConfig& scenario, const PluginSpec& spec) {
@@ -139,7 +151,13 @@ ScenarioConfig LoadScenario(const std::string& path, const std::vector<std::stri
     robot.String("driver", s.robot_driver);
     // the rest of the robot map is read by the driver's factory
   }
+  const bool named = map.Has("name");
   map.String("name", s.name);
+  if (const std::string why = BadOutputName(s.name); !why.empty()) {
+    if (named) map.Fail("name", "'" + s.name + "' cannot be a scenario name: " + why);
+    throw ConfigError(path + ": the file's name '" + s.name + "' cannot be a scenario name: " + why +
+                      "; give the scenario a `name:`");
+  }
   map.String("description", s.description);
   map.Bool("default", s.suite_default);
   map.Unsigned("seed", s.seed);

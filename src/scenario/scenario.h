@@ -91,4 +91,9 @@ std::string DataPath(const std::string& relative);
 // a path the user typed: relative to the working directory if it exists there, else DataPath
 std::string UserPath(const std::string& path);
 
+// the reason `name` cannot name a results folder, or "" when it can: 1 to 100 characters of
+// letters, digits and `_ - . +`, beginning with a letter or digit (so never `..`, a `/`, a hidden
+// file or text that is not UTF-8); what `teletwin suite` and `run` write under --out
+std::string BadOutputName(const std::string& name);
+
 }  // namespace teletwin

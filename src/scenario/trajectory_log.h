@@ -39,10 +39,19 @@ class TrajectoryRecorder : public Plugin {
   std::vector<double> data_;  // samples x stride: time, qpos (nq), ctrl (nu)
 };
 
+// limits of a trajectory log (docs/RELIABILITY.md): the recorder refuses a trial that would
+// exceed them, the reader stops at them before allocating more
+inline constexpr int kMaxTrajectoryColumns = 100000;            // nq and nu each
+inline constexpr size_t kMaxTrajectoryRows = 20'000'000;
+inline constexpr size_t kMaxTrajectoryValues = 200'000'000;     // rows x columns (1.6 GB of doubles)
+inline constexpr size_t kMaxTrajectoryLineBytes = 64u << 20;
+
 // one parsed trajectory log
 struct TrajectoryLog {
   std::string model_file;
   std::string scenario;
+  std::vector<std::string> columns;  // the column header: time_s, qpos:..., ctrl:...
+  int header_line = 0;               // its line in the file
   int nq = 0, nu = 0;
   double rate_hz = 0;
   std::vector<double> time_s;             // samples
@@ -50,7 +59,14 @@ struct TrajectoryLog {
   std::vector<std::vector<double>> ctrl;  // samples x nu
 };
 
-// reads a log written by TrajectoryRecorder; throws std::runtime_error naming file and line
+// reads a log written by TrajectoryRecorder; throws std::runtime_error naming file, line and
+// column for a missing or malformed header, a number that is not finite decimal, a row of the
+// wrong length, a time that does not increase, no rows, or a size beyond the limits above
 TrajectoryLog ReadTrajectoryLog(const std::string& path);
+
+// the column header of a model's log: time_s, qpos:<joint>[.<coordinate>]..., ctrl:<actuator>...
+std::vector<std::string> TrajectoryColumns(const mjModel* m);
+// throws std::runtime_error naming path and the first column where log and model differ
+void CheckTrajectoryColumns(const TrajectoryLog& log, const mjModel* m, const std::string& path, const std::string& model_file);
 
 }  // namespace teletwin

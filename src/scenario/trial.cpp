@@ -1,6 +1,8 @@
 #include "scenario/trial.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +23,25 @@ std::string Join(const std::vector<std::string>& v) {
   return s;
 }
 
+// progress of a long trial on stderr, by simulated time (never the wall clock): one line per tenth
+class ProgressReport : public Plugin {
+ public:
+  ProgressReport(std::string name, double period_s, double duration_s)
+      : name_(std::move(name)), period_s_(period_s), duration_s_(duration_s) {}
+  std::string Name() const override { return "progress"; }
+  double PeriodS() const override { return period_s_; }
+  PluginStatus Update(TickContext&) override { return PluginStatus::kContinue; }
+  PluginStatus AfterStep(TickContext& ctx) override {
+    std::fprintf(stderr, "teletwin: %s: t=%.1f of %.1f s (%.0f%%)\n", name_.c_str(), ctx.time_s, duration_s_,
+                 100.0 * ctx.time_s / duration_s_);
+    return PluginStatus::kContinue;
+  }
+
+ private:
+  std::string name_;
+  double period_s_, duration_s_;
+};
+
 }  // namespace
 
 Trial::Trial(ScenarioConfig config, const Registry& reg) : config_(std::move(config)) {
@@ -36,6 +57,10 @@ Trial::Trial(ScenarioConfig config, const Registry& reg) : config_(std::move(con
   const int home = mj_name2id(m, mjOBJ_KEY, "home");
   if (home >= 0) mj_resetDataKeyframe(m, d, home);
   RobotView view(m);
+  // the scene's robot is the scenario's: another arm's defaults (cycle, limits) would apply silently
+  if (view.Info().id != c.robot)
+    throw ConfigError(c.file + ": key 'scene': '" + c.scene + "' holds robot '" +
+                      view.Info().id + "', but the scenario's robot is '" + c.robot + "'");
   if (!c.initial_q_deg.empty()) {
     if (static_cast<int>(c.initial_q_deg.size()) != view.Dof())
       throw ConfigError(c.file + ": key 'initial_q_deg': " + std::to_string(c.initial_q_deg.size()) +
@@ -97,7 +122,17 @@ Trial::Trial(ScenarioConfig config, const Registry& reg) : config_(std::move(con
     if (!sources.empty())
       feedback_delivery_ = std::make_unique<FeedbackDelivery>(std::move(sources), &feedback_, operator_.get(), c.robot_cycle_s);
   }
-  recorder_ = std::make_unique<TrajectoryRecorder>(m, c.trajectory_rate_hz, c.duration_s);
+  // how much work the trial is, refused before anything is allocated for it when beyond the limits
+  const double ticks = c.duration_s / c.timestep_s;
+  if (ticks > static_cast<double>(kMaxTrialTicks))
+    throw ConfigError(c.file + ": duration_s " + std::to_string(c.duration_s) + " s at physics.timestep_s " +
+                      std::to_string(c.timestep_s) + " s is " + std::to_string(static_cast<long long>(ticks)) +
+                      " ticks; teletwin runs at most " + std::to_string(kMaxTrialTicks) + " ticks per trial (docs/RELIABILITY.md)");
+  try {
+    recorder_ = std::make_unique<TrajectoryRecorder>(m, c.trajectory_rate_hz, c.duration_s);
+  } catch (const std::length_error& e) {
+    throw ConfigError(c.file + ": " + e.what());
+  }
 
   loop_ = std::make_unique<MultiRateLoop>(m, d, &events_);
   // order within a tick: feedback to the operator, port Read, commanders, port Write, the robot
@@ -139,6 +174,13 @@ TrialResult Trial::Run() {
   r.scenario = c.name;
   r.scenario_file = c.file;
   r.seed = c.seed;
+  const double ticks = c.duration_s / c.timestep_s;
+  if (report_progress_ && ticks >= kAnnounceTicks) {
+    std::fprintf(stderr, "teletwin: %s: %.0f ticks of %g s for %g s of simulated time; progress every tenth\n", c.name.c_str(),
+                 ticks, c.timestep_s, c.duration_s);
+    progress_ = std::make_unique<ProgressReport>(c.name, std::ceil(ticks / 10) * c.timestep_s, c.duration_s);
+    loop_->Add(progress_.get(), Stage::kObservers);
+  }
   r.outcome = loop_->Run(c.duration_s);
 
   for (const auto& p : plugins_) p->ReportMetrics(r.metrics);
@@ -151,7 +193,7 @@ TrialResult Trial::Run() {
   // success: the expected termination, then every check
   const std::string& reason = r.outcome.reason;
   const bool bad_end = reason.rfind("failed:", 0) == 0 || reason.rfind("safety_stop:", 0) == 0 ||
-                       reason.rfind("fault:", 0) == 0 || reason == "unstable";
+                       reason.rfind("fault:", 0) == 0 || reason == "unstable" || reason == "mujoco_error";
   if (c.expect_termination == "done") r.success = reason.rfind("done:", 0) == 0;
   else if (c.expect_termination == "duration") r.success = reason == "duration";
   else r.success = !bad_end;
@@ -168,6 +210,20 @@ TrialResult Trial::Run() {
       r.failure = cr.value ? "check " + metric + " failed" : "metric " + metric + " was not produced";
     }
     r.checks.push_back(cr);
+  }
+  // what the trial was asked to render and could not is a failure of the run, recorded with it
+  if (video_) {
+    std::string problem;
+    if (!video_->Error().empty()) problem = "rendering failed " + video_->Error();
+    for (const auto& st : video_->MissedStills())
+      if (problem.empty())
+        problem = "--frame " + std::to_string(st.time_s) + " " + st.path + ": the trial ended at " +
+                  std::to_string(r.outcome.time_s) + " s, before the frame's time";
+    if (!problem.empty()) {
+      events_.Add(r.outcome.time_s, "render_failed", "video", problem);
+      if (r.success || r.failure.empty()) r.failure = problem;
+      r.success = false;
+    }
   }
   r.events = events_.Events();
   r.events_dropped = events_.Dropped();
@@ -205,23 +261,60 @@ std::string ResultJson(const TrialResult& r) {
   for (const auto& [k, v] : r.info) j[k] = v;
   j["trajectory_log"] = "trajectory.csv";
   if (!r.render.is_null()) j["render"] = r.render;
-  return j.dump(2) + "\n";
+  // text that is not UTF-8 (a file name, an event detail) is replaced, never a failure after the trial
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+namespace {
+
+// the files a run writes into its folder; a file of the list that this run does not produce is
+// removed, so the folder never mixes two runs
+const char* const kRunFiles[] = {"trajectory.csv", "overlays.jsonl", "operator.csv", "feedback.csv", "result.json"};
+
+void CreateFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create the output folder '" + dir + "': " + ec.message());
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error("the output folder '" + dir + "' is not a folder");
+}
+
+}  // namespace
+
+void CheckOutputFolder(const std::string& dir) {
+  CreateFolder(dir);
+  // a temporary file is created and removed: the folder takes files
+  AtomicFile probe((fs::path(dir) / "result.json").string());
 }
 
 std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::string& dir) {
-  fs::create_directories(dir);
-  // the trajectory first: a result.json always points at a complete log
-  WriteFileAtomically((fs::path(dir) / "trajectory.csv").string(),
-                      trial.Recorder().ToCsv(trial.Config().scene, trial.Config().name));
-  if (trial.Video())
-    WriteFileAtomically((fs::path(dir) / "overlays.jsonl").string(), trial.Video()->OverlayLog());
+  CreateFolder(dir);
+  // every file's text first: nothing is replaced until all of them exist
+  std::map<std::string, std::string> files;
+  files["trajectory.csv"] = trial.Recorder().ToCsv(trial.Config().scene, trial.Config().name);
+  if (trial.Video()) files["overlays.jsonl"] = trial.Video()->OverlayLog();
   if (trial.Operator() && !trial.Operator()->Frames().empty())
-    WriteFileAtomically((fs::path(dir) / "operator.csv").string(), OperatorFramesToCsv(trial.Operator()->Frames()));
+    files["operator.csv"] = OperatorFramesToCsv(trial.Operator()->Frames());
   if (trial.Operator() && trial.Operator()->FeedbackRecorded().Rows() > 0)
-    WriteFileAtomically((fs::path(dir) / "feedback.csv").string(), FeedbackToCsv(trial.Operator()->FeedbackRecorded()));
-  const std::string path = (fs::path(dir) / "result.json").string();
-  WriteFileAtomically(path, ResultJson(r));
-  return path;
+    files["feedback.csv"] = FeedbackToCsv(trial.Operator()->FeedbackRecorded());
+  files["result.json"] = ResultJson(r);
+  // then each into its temporary file; a failure here leaves the folder as it was
+  std::vector<std::unique_ptr<AtomicFile>> staged;
+  for (const char* name : kRunFiles) {
+    auto it = files.find(name);
+    if (it == files.end()) continue;
+    staged.push_back(std::make_unique<AtomicFile>((fs::path(dir) / name).string()));
+    staged.back()->Write(it->second);
+  }
+  // renamed in order, result.json last: a result.json always points at a complete log, and the
+  // files of an earlier run that this one does not write go before the new result appears
+  for (size_t i = 0; i + 1 < staged.size(); ++i) staged[i]->Commit();
+  for (const char* name : kRunFiles)
+    if (!files.count(name)) {
+      std::error_code ec;
+      fs::remove(fs::path(dir) / name, ec);
+    }
+  staged.back()->Commit();
+  return (fs::path(dir) / "result.json").string();
 }
 
 }  // namespace teletwin

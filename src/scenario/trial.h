@@ -71,6 +71,8 @@ class Trial {
   // and stills; call before Run(). Throws ConfigError for a bad camera or size.
   void EnableVideo(const std::string& video_path, std::vector<StillRequest> stills = {});
   const VideoCapture* Video() const { return video_.get(); }
+  // before Run(): a trial of kAnnounceTicks ticks or more says so on stderr and reports its progress
+  void ReportProgress(bool on) { report_progress_ = on; }
   // the scenario's plugins, in order
   std::vector<Plugin*> Plugins() const {
     std::vector<Plugin*> out;
@@ -92,12 +94,25 @@ class Trial {
   std::unique_ptr<TrajectoryRecorder> recorder_;
   std::unique_ptr<MultiRateLoop> loop_;
   std::unique_ptr<VideoCapture> video_;
+  bool report_progress_ = false;
+  std::unique_ptr<teletwin::Plugin> progress_;
 };
+
+// the most ticks one trial runs (docs/RELIABILITY.md): a day at 0.1 ms
+inline constexpr int64_t kMaxTrialTicks = 1'000'000'000;
+// a trial of this many ticks or more is announced and reports its progress (Trial::ReportProgress)
+inline constexpr double kAnnounceTicks = 1e7;
 
 // result.json text (keys sorted, numbers round-trip exact, no wall-clock time)
 std::string ResultJson(const TrialResult& r);
 // writes DIR/result.json, DIR/trajectory.csv, (with an operator) DIR/operator.csv and
 // DIR/feedback.csv and (with a video) DIR/overlays.jsonl atomically; returns the result path
+// Every file is staged in a temporary file first and then renamed into place, result.json last; a
+// file of an earlier run that this run does not write (overlays.jsonl, operator.csv,
+// feedback.csv) is removed, so the folder holds one run's results.
 std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::string& dir);
+// creates DIR and checks that it takes files, before a trial runs; throws std::runtime_error
+// naming the folder and the system's reason
+void CheckOutputFolder(const std::string& dir);
 
 }  // namespace teletwin

@@ -1,5 +1,6 @@
 #include "scenario/video_capture.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -126,6 +127,13 @@ void FrameRenderer::Capture(const double* qpos, double t_s, const render::Overla
   }
 }
 
+std::vector<StillRequest> FrameRenderer::Missed() const {
+  std::vector<StillRequest> out;
+  for (size_t i = 0; i < stills_.size(); ++i)
+    if (!still_done_[i]) out.push_back(stills_[i]);
+  return out;
+}
+
 void FrameRenderer::Close() {
   for (auto& v : videos_) v->Close();
 }
@@ -159,7 +167,7 @@ VideoCapture::VideoCapture(const mjModel* m, VideoSettings settings, std::string
 }
 
 void VideoCapture::CaptureIfDue(const mjData* d) {
-  if (!frames_.Due(d->time)) return;
+  if (!error_.empty() || !frames_.Due(d->time)) return;
   overlays_.Clear();
   for (const auto* s : sources_) s->AddOverlays(overlays_);
   overlays_.texts.push_back({render::OverlayText::Corner::kTopRight, scenario_name_, {}});
@@ -177,13 +185,24 @@ void VideoCapture::CaptureIfDue(const mjData* d) {
   if (recorder_) recorder_->SampleNow(d);
   nlohmann::json line{{"t", d->time}, {"overlays", OverlaysToJson(overlays_)}};
   if (view) line["viewpoint"] = CameraToJson(*view);
-  log_ += line.dump() + "\n";
-  frames_.Capture(d->qpos, d->time, overlays_, view);
+  log_ += line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  // a failed frame (disk full, encoder error) ends the capture, not the trial: the trial's result
+  // records it as a failure
+  try {
+    frames_.Capture(d->qpos, d->time, overlays_, view);
+  } catch (const std::exception& e) {
+    error_ = std::string("at t=") + std::to_string(d->time) + " s: " + e.what();
+  }
 }
 
 void VideoCapture::End(TickContext& ctx) {
   CaptureIfDue(ctx.d);
-  frames_.Close();
+  if (!error_.empty()) return;  // the temporary video files are removed, nothing half-written is kept
+  try {
+    frames_.Close();
+  } catch (const std::exception& e) {
+    error_ = std::string("finishing the video: ") + e.what();
+  }
 }
 
 std::string VideoCapture::OverlayLog() const { return log_; }
@@ -201,43 +220,120 @@ const ViewpointSource* FirstViewpointSource(const std::vector<Plugin*>& plugins)
   return nullptr;
 }
 
+bool ReadRecordedVideoSettings(const std::string& path, VideoSettings& s) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return false;
+  const auto fail = [&](const std::string& what) { throw std::runtime_error(path + ": " + what); };
+  if (fs::is_directory(path, ec)) fail("is a folder, not a result.json");
+  if (fs::file_size(path, ec) > kMaxResultJsonBytes) fail("larger than " + std::to_string(kMaxResultJsonBytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("cannot be read");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    fail(std::string("not JSON (") + e.what() + ")");
+  }
+  if (!j.is_object()) fail("expected a JSON object, got " + std::string(j.type_name()));
+  if (!j.contains("render")) return false;
+  const nlohmann::json& r = j["render"];
+  if (!r.is_object()) fail("key 'render': expected an object, got " + std::string(r.type_name()));
+  VideoSettings out = s;
+  if (r.contains("cameras")) {
+    const auto& c = r["cameras"];
+    if (!c.is_array() || c.empty() || c.size() > 64) fail("key 'render.cameras': expected a list of 1..64 camera names");
+    out.cameras.clear();
+    for (const auto& name : c) {
+      if (!name.is_string() || name.get<std::string>().empty()) fail("key 'render.cameras': camera names are non-empty strings");
+      out.cameras.push_back(name.get<std::string>());
+    }
+  }
+  const auto whole = [&](const nlohmann::json& v, const std::string& key, long long min, long long max) {
+    if (!v.is_number_integer() || v.get<long long>() < min || v.get<long long>() > max)
+      fail("key '" + key + "': expected a whole number in " + std::to_string(min) + ".." + std::to_string(max) + ", got " +
+           v.dump());
+    return static_cast<int>(v.get<long long>());
+  };
+  if (r.contains("size")) {
+    const auto& z = r["size"];
+    if (!z.is_array() || z.size() != 2) fail("key 'render.size': expected [width, height], got " + z.dump());
+    out.width = whole(z[0], "render.size[0]", 16, render::kMaxVideoSidePx);
+    out.height = whole(z[1], "render.size[1]", 16, render::kMaxVideoSidePx);
+    if (out.width % 2 || out.height % 2) fail("key 'render.size': width and height are even, got " + z.dump());
+  }
+  if (r.contains("fps")) out.fps = whole(r["fps"], "render.fps", 1, render::kMaxVideoFps);
+  if (r.contains("quality")) {
+    const auto& q = r["quality"];
+    if (!q.is_string() || (q != "fast" && q != "full")) fail("key 'render.quality': expected \"fast\" or \"full\", got " + q.dump());
+    out.quality = q.get<std::string>();
+  }
+  s = out;
+  return true;
+}
+
+std::vector<OverlayEntry> ReadOverlayLog(const std::string& path, int nq) {
+  std::vector<OverlayEntry> entries;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw std::runtime_error("'" + path + "' is a folder, not an overlays.jsonl");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open '" + path + "'");
+  int lineno = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++lineno;
+    const auto fail = [&](const std::string& what) {
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + what);
+    };
+    if (line.size() > kMaxOverlayLineBytes) fail("a line of more than " + std::to_string(kMaxOverlayLineBytes) + " bytes");
+    if (line.empty()) continue;
+    if (entries.size() >= kMaxOverlayLines) fail("more than " + std::to_string(kMaxOverlayLines) + " frames");
+    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded()) fail("not one JSON object (a line of overlays.jsonl is one frame)");
+    if (!j.is_object()) fail("expected a JSON object with t and overlays, got " + std::string(j.type_name()));
+    for (const auto& [key, value] : j.items())
+      if (key != "t" && key != "overlays" && key != "viewpoint") fail("unknown field '" + key + "' (t, overlays, viewpoint)");
+    if (!j.contains("t") || !j["t"].is_number() || !std::isfinite(j["t"].get<double>()) || j["t"].get<double>() < 0)
+      fail("field 't': expected the frame's simulation time (a finite number >= 0)");
+    if (!j.contains("overlays")) fail("field 'overlays': missing");
+    OverlayEntry e;
+    e.time_s = j["t"].get<double>();
+    if (!entries.empty() && !(e.time_s > entries.back().time_s))
+      fail("time " + std::to_string(e.time_s) + " s is not after the previous frame's " + std::to_string(entries.back().time_s) + " s");
+    try {
+      e.overlays = OverlaysFromJson(j["overlays"], nq);
+      if (j.contains("viewpoint")) e.viewpoint = CameraFromJson(j["viewpoint"]);
+    } catch (const std::runtime_error& err) {
+      fail(err.what());
+    }
+    entries.push_back(std::move(e));
+  }
+  if (in.bad()) throw std::runtime_error(path + ": read error");
+  return entries;
+}
+
 nlohmann::json RenderTrajectory(const std::string& trajectory_csv, const VideoSettings& settings,
                                 const std::string& video_path, const std::vector<StillRequest>& stills) {
   const TrajectoryLog log = ReadTrajectoryLog(trajectory_csv);
   ModelPtr m = LoadModel(DataPath(log.model_file));
-  if (m->nq != log.nq)
-    throw std::runtime_error(trajectory_csv + ": the log has nq " + std::to_string(log.nq) + ", model " + log.model_file +
-                             " has " + std::to_string(m->nq));
+  CheckTrajectoryColumns(log, m.get(), trajectory_csv, log.model_file);
+  // every still lies within the recorded trial
+  for (const auto& st : stills)
+    if (st.time_s > log.time_s.back() + 1e-9)
+      throw std::runtime_error("--frame " + std::to_string(st.time_s) + " " + st.path + ": the recorded trial " + trajectory_csv +
+                               " ends at " + std::to_string(log.time_s.back()) + " s");
   // the frames' overlays and viewpoints, by time
-  std::vector<std::pair<double, nlohmann::json>> entries;
+  std::vector<OverlayEntry> entries;
   const fs::path overlay_file = fs::path(trajectory_csv).parent_path() / "overlays.jsonl";
-  if (fs::exists(overlay_file)) {
-    std::ifstream in(overlay_file);
-    int lineno = 0;
-    for (std::string line; std::getline(in, line);) {
-      ++lineno;
-      if (line.empty()) continue;
-      try {
-        nlohmann::json j = nlohmann::json::parse(line);
-        entries.emplace_back(j.at("t").get<double>(), std::move(j));
-      } catch (const std::exception& e) {
-        throw std::runtime_error(overlay_file.string() + ":" + std::to_string(lineno) + ": " + e.what());
-      }
-    }
-  }
+  if (fs::exists(overlay_file)) entries = ReadOverlayLog(overlay_file.string(), m->nq);
   FrameRenderer frames(m.get(), settings, video_path, stills);
   size_t next = 0;
   for (size_t i = 0; i < log.time_s.size(); ++i) {
     const double t = log.time_s[i];
     if (!frames.Due(t)) continue;
-    render::OverlayList overlays;
-    std::optional<render::CameraSpec> view;
-    while (next < entries.size() && entries[next].first < t) ++next;
-    if (next < entries.size() && entries[next].first == t) {
-      overlays = OverlaysFromJson(entries[next].second.at("overlays"));
-      if (entries[next].second.contains("viewpoint")) view = CameraFromJson(entries[next].second.at("viewpoint"));
-    }
-    frames.Capture(log.qpos[i].data(), t, overlays, view);
+    while (next < entries.size() && entries[next].time_s < t) ++next;
+    static const render::OverlayList kNone;
+    const bool logged = next < entries.size() && entries[next].time_s == t;
+    frames.Capture(log.qpos[i].data(), t, logged ? entries[next].overlays : kNone,
+                   logged ? entries[next].viewpoint : std::nullopt);
   }
   frames.Close();
   return frames.Info();

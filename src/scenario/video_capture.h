@@ -16,6 +16,7 @@
 #include "plugins/overlay_source.h"
 #include "render/renderer.h"
 #include "render/trial_video.h"
+#include "render/video_encoder.h"
 #include "scenario/scenario.h"
 #include "scenario/trajectory_log.h"
 #include "twin/mujoco_model.h"
@@ -41,6 +42,8 @@ class FrameRenderer {
                const std::optional<render::CameraSpec>& viewpoint);
   // finishes the videos (atomic rename)
   void Close();
+  // the stills whose time never came
+  std::vector<StillRequest> Missed() const;
   // videos, stills, GL renderer and version, encoder (for result.json)
   nlohmann::json Info() const;
   const VideoSettings& Settings() const { return settings_; }
@@ -78,6 +81,9 @@ class VideoCapture : public Plugin {
   // overlays.jsonl: one JSON object per captured tick: t, overlays, viewpoint (if any)
   std::string OverlayLog() const;
   nlohmann::json Info() const { return frames_.Info(); }
+  // why rendering stopped during the trial ("" when it did not)
+  const std::string& Error() const { return error_; }
+  std::vector<StillRequest> MissedStills() const { return frames_.Missed(); }
 
  private:
   void CaptureIfDue(const mjData* d);
@@ -89,14 +95,33 @@ class VideoCapture : public Plugin {
   const EventLog* events_;
   render::OverlayList overlays_;
   std::string log_;
+  std::string error_;
 };
 
 // the operator viewpoint sources and overlay sources among a trial's plugins
 std::vector<const OverlaySource*> OverlaySources(const std::vector<Plugin*>& plugins);
 const ViewpointSource* FirstViewpointSource(const std::vector<Plugin*>& plugins);
 
+// the video settings a run recorded in its result.json (`render`: cameras, size, fps, quality)
+// into s; false when there is no such file or it has no `render`. Every field is checked (type
+// and range, the limits of render/video_encoder.h); throws std::runtime_error naming file and key.
+inline constexpr uintmax_t kMaxResultJsonBytes = 256u << 20;
+bool ReadRecordedVideoSettings(const std::string& result_json, VideoSettings& s);
+
+// one frame of overlays.jsonl
+struct OverlayEntry {
+  double time_s = 0;
+  render::OverlayList overlays;
+  std::optional<render::CameraSpec> viewpoint;
+};
+inline constexpr size_t kMaxOverlayLineBytes = 16u << 20;
+inline constexpr size_t kMaxOverlayLines = 10'000'000;
+// reads overlays.jsonl strictly (every field: presence, type, range; times increasing; ghosts
+// with nq positions); throws std::runtime_error naming file, line and field
+std::vector<OverlayEntry> ReadOverlayLog(const std::string& path, int nq);
+
 // re-renders a recorded trial: DIR/trajectory.csv (+ overlays.jsonl beside it) into videos/stills;
-// returns the renderer's info
+// returns the renderer's info. The log's columns must be its model's, every still within the log.
 nlohmann::json RenderTrajectory(const std::string& trajectory_csv, const VideoSettings& settings,
                                 const std::string& video_path, const std::vector<StillRequest>& stills);
 

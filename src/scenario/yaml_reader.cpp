@@ -1,7 +1,13 @@
 #include "scenario/yaml_reader.h"
 
+#include <algorithm>
+#include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <sstream>
 
 namespace teletwin {
@@ -19,6 +25,10 @@ std::string NodeWhere(const YAML::Node& node, const YamlSource* source, const st
     // a key replaced on the command line, or inside such a replacement
     for (const auto& k : source->overridden)
       if (full_key == k || full_key.rfind(k + ".", 0) == 0) return "--set " + k;
+    // a map that --set created on its way to its key (it has no place in the file)
+    if (!node.IsDefined() || node.Mark().line < 0)
+      for (const auto& k : source->overridden)
+        if (k.rfind(full_key + ".", 0) == 0) return "--set " + k;
   }
   std::string where = source ? source->file : "<yaml>";
   if (node.IsDefined() && node.Mark().line >= 0) where += ":" + std::to_string(node.Mark().line + 1);
@@ -139,21 +149,32 @@ void YamlMap::Choice(const std::string& key, std::string& value, const std::vect
   Fail(key, "'" + v + "' is not one of: " + list);
 }
 
+std::vector<double> ReadNumberList(const YAML::Node& n, const YamlSource* source, const std::string& full_key,
+                                   size_t size_required, double min, double max) {
+  const auto fail = [&](const std::string& problem) {
+    throw ConfigError(NodeWhere(n, source, full_key) + ": key '" + full_key + "': " + problem);
+  };
+  if (!n.IsSequence() || n.size() == 0) fail("expected a list of numbers, got '" + NodeText(n) + "'");
+  if (size_required && n.size() != size_required)
+    fail("expected " + std::to_string(size_required) + " numbers, got " + std::to_string(n.size()) + ": '" + NodeText(n) + "'");
+  if (n.size() > kMaxYamlListItems)
+    fail("a list of " + std::to_string(n.size()) + " numbers; at most " + std::to_string(kMaxYamlListItems) + " are read");
+  std::vector<double> out;
+  out.reserve(n.size());
+  for (const auto& item : n) {
+    double v;
+    const std::string i = std::to_string(out.size());
+    if (!ParseDouble(item, v)) fail("item " + i + " is not a number: '" + NodeText(item) + "'");
+    if (v < min || v > max) fail("item " + i + " value " + NodeText(item) + " is outside [" + Num(min) + ", " + Num(max) + "]");
+    out.push_back(v);
+  }
+  return out;
+}
+
 void YamlMap::Numbers(const std::string& key, std::vector<double>& value, size_t size_required, double min, double max) {
   const YAML::Node n = Take(key);
   if (!n.IsDefined()) return;
-  if (!n.IsSequence() || n.size() == 0) Fail(key, "expected a list of numbers, got '" + NodeText(n) + "'");
-  if (size_required && n.size() != size_required)
-    Fail(key, "expected " + std::to_string(size_required) + " numbers, got " + std::to_string(n.size()) + ": '" + NodeText(n) + "'");
-  std::vector<double> out;
-  for (size_t i = 0; i < n.size(); ++i) {
-    double v;
-    if (!ParseDouble(n[i], v)) Fail(key, "item " + std::to_string(i) + " is not a number: '" + NodeText(n[i]) + "'");
-    if (v < min || v > max)
-      Fail(key, "item " + std::to_string(i) + " value " + NodeText(n[i]) + " is outside [" + Num(min) + ", " + Num(max) + "]");
-    out.push_back(v);
-  }
-  value = std::move(out);
+  value = ReadNumberList(n, source_, Key(key), size_required, min, max);
 }
 
 std::optional<YamlMap> YamlMap::Map(const std::string& key) {
@@ -177,16 +198,102 @@ void YamlMap::Finish() const {
   }
 }
 
-YAML::Node LoadYamlFile(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw ConfigError("file '" + path + "' does not exist");
+namespace {
+
+// the byte offset of the first byte that is not part of valid UTF-8, or npos
+size_t FirstInvalidUtf8(std::string_view s) {
+  size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    size_t extra = 0;
+    unsigned min = 0;
+    if (c < 0x80) extra = 0;
+    else if ((c & 0xE0) == 0xC0) extra = 1, min = 0x80;
+    else if ((c & 0xF0) == 0xE0) extra = 2, min = 0x800;
+    else if ((c & 0xF8) == 0xF0) extra = 3, min = 0x10000;
+    else return i;
+    if (i + extra >= s.size()) return i;  // cut short at the end
+    unsigned cp = extra == 0 ? c : (c & (0x3F >> extra));
+    for (size_t k = 1; k <= extra; ++k) {
+      const auto cc = static_cast<unsigned char>(s[i + k]);
+      if ((cc & 0xC0) != 0x80) return i;
+      cp = (cp << 6) | (cc & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
+    i += extra + 1;
+  }
+  return std::string::npos;
+}
+
+// every map of a document: keys are plain strings, none twice (yaml-cpp keeps both entries and
+// a lookup finds only the first; the reader would silently ignore the second)
+void CheckKeys(const YAML::Node& n, const std::string& path, const std::string& prefix, int depth) {
+  const auto line = [&](const YAML::Node& x) { return std::to_string(x.Mark().line + 1); };
+  if (depth > kMaxYamlDepth)
+    throw ConfigError(path + ":" + line(n) + ": key '" + prefix + "': nested deeper than " + std::to_string(kMaxYamlDepth) +
+                      " levels");
+  if (n.IsMap()) {
+    std::map<std::string, YAML::Node> seen;
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        throw ConfigError(path + ":" + line(kv.first) + ": a key" + (prefix.empty() ? "" : " of '" + prefix + "'") +
+                          " must be a plain string, got '" + NodeText(kv.first) + "'");
+      const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
+      if (auto [it, fresh] = seen.emplace(kv.first.Scalar(), kv.first); !fresh)
+        throw ConfigError(path + ":" + line(kv.first) + ": duplicate key '" + key + "' (first given at line " +
+                          line(it->second) + "); a key may appear once in a map");
+      CheckKeys(kv.second, path, key, depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i)
+      CheckKeys(n[i], path, (prefix.empty() ? "" : prefix + ".") + std::to_string(i), depth + 1);
+  }
+}
+
+// one document from text (the file's or a --set value's); `where` names it in messages
+YAML::Node ParseOneDocument(const std::string& text, const std::string& where, bool check_keys) {
+  if (const size_t bad = FirstInvalidUtf8(text); bad != std::string::npos) {
+    const size_t line = 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n'));
+    throw ConfigError(where + ":" + std::to_string(line) + ": not UTF-8 text (byte " + std::to_string(bad) +
+                      "); YAML files and values must be UTF-8");
+  }
+  std::vector<YAML::Node> docs;
   try {
-    return YAML::LoadFile(path);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+    throw ConfigError(where + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ": cannot read YAML: " + e.msg);
+    throw ConfigError(where + ": cannot read YAML: " + e.msg);
   }
+  if (docs.size() > 1)
+    throw ConfigError(where + ":" + std::to_string(docs[1].Mark().line + 1) + ": a second YAML document ('---'); " +
+                      "teletwin reads exactly one document per file");
+  if (docs.empty()) return YAML::Node();
+  if (check_keys) CheckKeys(docs[0], where, "", 0);
+  return docs[0];
+}
+
+}  // namespace
+
+YAML::Node LoadYamlFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw ConfigError("file '" + path + "' does not exist");
+  if (fs::is_directory(st)) throw ConfigError("'" + path + "' is a folder, not a YAML file");
+  if (!fs::is_regular_file(st)) throw ConfigError("'" + path + "' is not a regular file (a YAML file is expected)");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw ConfigError("cannot read '" + path + "': " + ec.message());
+  if (size > kMaxYamlFileBytes)
+    throw ConfigError(path + ": the file has " + std::to_string(size) + " bytes; teletwin reads YAML files of at most " +
+                      std::to_string(kMaxYamlFileBytes) + " bytes (docs/RELIABILITY.md)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("cannot read '" + path + "': " + std::strerror(errno));
+  std::string text(static_cast<size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) throw ConfigError("cannot read '" + path + "': the file changed while read");
+  return ParseOneDocument(text, path, true);
 }
 
 void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource* source) {
@@ -196,10 +303,11 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource* 
   const std::string key = assignment.substr(0, eq);
   YAML::Node value;
   try {
-    value = YAML::Load(assignment.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("--set " + key + ": value '" + assignment.substr(eq + 1) + "' is not valid YAML: " + e.msg);
+    value = ParseOneDocument(assignment.substr(eq + 1), "--set " + key, true);
+  } catch (const ConfigError& e) {
+    throw ConfigError("--set " + key + ": value '" + assignment.substr(eq + 1) + "' is not one valid YAML value (" + e.what() + ")");
   }
+  if (key.back() == '.') throw ConfigError("--set '" + assignment + "': empty key component");
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string p; std::getline(ss, p, '.');) {
@@ -207,36 +315,30 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource* 
     parts.push_back(p);
   }
   // walk down, creating maps; numeric components index into existing lists
-  std::vector<YAML::Node> chain{root};
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node cur = chain.back();
-    if (cur.IsSequence()) {
-      size_t idx = 0;
-      try {
-        idx = std::stoul(parts[i]);
-      } catch (...) {
-        throw ConfigError("--set " + key + ": '" + parts[i] + "' must be a list index");
-      }
-      if (idx >= cur.size()) throw ConfigError("--set " + key + ": index " + parts[i] + " is past the list's end");
-      chain.push_back(cur[idx]);
-    } else {
-      if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap())
-        throw ConfigError("--set " + key + ": '" + parts[i] + "' is not a map");
-      chain.push_back(cur[parts[i]]);
-    }
-  }
-  YAML::Node parent = chain.back();
-  if (parent.IsSequence()) {
+  const auto list_index = [&](const YAML::Node& list, size_t i) {
     size_t idx = 0;
-    try {
-      idx = std::stoul(parts.back());
-    } catch (...) {
-      throw ConfigError("--set " + key + ": '" + parts.back() + "' must be a list index");
+    const std::string& part = parts[i];
+    const auto [p, ec] = std::from_chars(part.data(), part.data() + part.size(), idx);
+    if (ec != std::errc() || p != part.data() + part.size())
+      throw ConfigError("--set " + key + ": '" + part + "' must be a list index (the list has " + std::to_string(list.size()) + " items)");
+    if (idx >= list.size())
+      throw ConfigError("--set " + key + ": index " + part + " is past the end of a list of " + std::to_string(list.size()));
+    return idx;
+  };
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i < parts.size(); ++i) {
+    YAML::Node cur = chain.back();
+    std::string at;  // the dotted key of cur
+    for (size_t k = 0; k < i; ++k) at += (k ? "." : "") + parts[k];
+    if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap() && !cur.IsSequence())
+      throw ConfigError("--set " + key + ": '" + at + "' is not a map (it holds '" + NodeText(cur) + "')");
+    if (i + 1 == parts.size()) {
+      if (cur.IsSequence()) cur[list_index(cur, i)] = value;
+      else cur[parts[i]] = value;
+      break;
     }
-    if (idx >= parent.size()) throw ConfigError("--set " + key + ": index past the list's end");
-    parent[idx] = value;
-  } else {
-    parent[parts.back()] = value;
+    if (cur.IsSequence()) chain.push_back(cur[list_index(cur, i)]);
+    else chain.push_back(cur[parts[i]]);
   }
   if (source) source->overridden.insert(key);
 }

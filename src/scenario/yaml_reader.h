@@ -2,6 +2,7 @@
 // Strict reading of YAML maps into config structs. Every error names the file, the line, the full
 // key and the bad value; keys a reader did not consume are reported as unknown.
 
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -66,8 +67,21 @@ std::string NodeWhere(const YAML::Node& node, const YamlSource* source, const st
 // a scalar's text, or a flow-style rendering of a non-scalar, for messages
 std::string NodeText(const YAML::Node& node);
 
-// loads a YAML file; a syntax error names the file, the line and the column
+// limits of the YAML reader (docs/RELIABILITY.md), checked before anything is allocated for it
+inline constexpr uintmax_t kMaxYamlFileBytes = 8u << 20;  // 8 MiB: scenarios and configs are far smaller
+inline constexpr int kMaxYamlDepth = 64;                   // nested maps and lists
+inline constexpr size_t kMaxYamlListItems = 100000;        // items of one list (waypoints, keyframes)
+
+// loads a YAML file of one document: a syntax error names the file, the line and the column;
+// a folder, a file over kMaxYamlFileBytes, bytes that are not UTF-8, a second document, a key
+// given twice in one map, a key that is not a plain string or nesting deeper than kMaxYamlDepth
+// is a ConfigError naming the file and line
 YAML::Node LoadYamlFile(const std::string& path);
+
+// reads a list of numbers at `node` (full dotted key `full_key`, for messages) with the same
+// rules as YamlMap::Numbers; size_required 0 means any non-empty size
+std::vector<double> ReadNumberList(const YAML::Node& node, const YamlSource* source, const std::string& full_key,
+                                   size_t size_required, double min, double max);
 
 // applies "a.b.c=value" to root (value parsed as YAML); records the key in source->overridden
 void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource* source);

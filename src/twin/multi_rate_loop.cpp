@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+
+#include "twin/mujoco_model.h"
 #include <sstream>
 #include <stdexcept>
 
@@ -76,6 +78,7 @@ bool MultiRateLoop::PortFault(PortStatus status, const char* what) {
 }
 
 void MultiRateLoop::EndAll() {
+  ends_started_ = true;
   if (port_) port_->Deactivate(d_->time);
   for (auto& e : entries_) {
     TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
@@ -152,12 +155,27 @@ bool MultiRateLoop::Step() {
 LoopOutcome MultiRateLoop::Run(double duration_s) {
   // the number of ticks is fixed up front so the end does not depend on rounding of d->time
   const int64_t end_tick = tick_ + static_cast<int64_t>(std::llround(duration_s / m_->opt.timestep));
-  while (tick_ < end_tick) {
-    if (!Step()) return outcome_;
+  try {
+    while (tick_ < end_tick) {
+      if (!Step()) return outcome_;
+    }
+    ended_ = true;
+    outcome_ = {"duration", "", d_->time, tick_};
+    EndAll();
+  } catch (const MujocoError& e) {
+    // MuJoCo's error handler throws (twin/mujoco_model.h): the trial ends here, its plugins see
+    // the last state, and the outcome says what happened
+    ended_ = true;
+    outcome_ = {"mujoco_error", e.what(), d_->time, tick_};
+    if (events_) events_->Add(d_->time, "mujoco_error", "mujoco", e.what());
+    if (!ends_started_) {
+      try {
+        EndAll();
+      } catch (const MujocoError&) {
+        // the outcome already names the first error
+      }
+    }
   }
-  ended_ = true;
-  outcome_ = {"duration", "", d_->time, tick_};
-  EndAll();
   return outcome_;
 }
 

@@ -50,7 +50,8 @@ class MultiRateLoop {
   // ticks per period of a plugin
   static int64_t TicksPerPeriod(double period_s, double timestep_s, const std::string& who);
 
-  // runs until duration_s of simulated time or a plugin ends the trial
+  // runs until duration_s of simulated time or a plugin ends the trial; a MuJoCo error (thrown by
+  // the handler of twin/mujoco_model.h) ends it with reason "mujoco_error" and a `mujoco_error` event
   LoopOutcome Run(double duration_s);
   // one tick; returns false when the trial ended (outcome in Outcome())
   bool Step();
@@ -78,6 +79,7 @@ class MultiRateLoop {
   int64_t tick_ = 0;
   bool started_ = false;
   bool ended_ = false;
+  bool ends_started_ = false;  // EndAll ran (once only, also after a MuJoCo error)
   LoopOutcome outcome_;
   int warning_counts_[mjNWARNING] = {};
 };

@@ -1,0 +1,281 @@
+// The command line against bad input, as a careless or hostile user types it (issue 17): every
+// case is a clear error naming the option, file or key and the value, found before a trial runs
+// where it can be, and nothing is written outside the folder the user named or half-written.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "bad_input/bad_input_util.h"
+
+namespace teletwin {
+namespace {
+namespace fs = std::filesystem;
+using namespace teletwin::test;
+
+constexpr const char* kSmoke = "scenarios/smoke_testarm.yaml";
+
+// every file below dir, relative
+std::vector<std::string> Files(const fs::path& dir) {
+  std::vector<std::string> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir).string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---- options checked before the trial ----
+
+TEST(CliBadInput, VideoWithWrongOrNoExtensionIsAUsageError) {
+  const fs::path d = TestDir();
+  for (const std::string name : {"x.avi", "x", "x.MP4.txt"}) {
+    const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "out").string() + " --video " + (d / name).string());
+    EXPECT_EQ(o.code, 2) << o.text;
+    EXPECT_HAS(o.text, "--video '" + (d / name).string() + "': the file name must end in .mp4");
+  }
+  EXPECT_TRUE(Files(d).empty());
+}
+
+TEST(CliBadInput, FrameAsJpegIsAUsageError) {
+  const fs::path d = TestDir();
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "out").string() + " --frame 1 " + (d / "x.jpg").string());
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_HAS(o.text, "the file name must end in .png");
+}
+
+TEST(CliBadInput, FrameAtInfOrNanIsAUsageError) {
+  const fs::path d = TestDir();
+  for (const std::string t : {"inf", "nan", "-1", "1e999", "0x10"}) {
+    const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "out").string() + " --frame " + t + " " +
+                                 (d / "x.png").string());
+    EXPECT_EQ(o.code, 2) << t << ": " << o.text;
+    EXPECT_HAS(o.text, "--frame time must be a finite number of seconds >= 0, got '" + t + "'");
+  }
+}
+
+TEST(CliBadInput, FrameAfterTheTrialEndsIsAUsageError) {
+  const fs::path d = TestDir();
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "out").string() + " --frame 11 " + (d / "x.png").string());
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_HAS(o.text, "the trial lasts 10.000000 s (duration_s)");
+  EXPECT_FALSE(fs::exists(d / "out" / "result.json"));
+}
+
+TEST(CliBadInput, SizeThatOverflowsIsAUsageError) {
+  const fs::path d = TestDir();
+  for (const std::string size : {"4294967936x480", "640x-480", "640x480x2", "+640x480", "8192x4320", "640 x480"}) {
+    const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "out").string() + " --video " +
+                                 (d / "v.mp4").string() + " '--size=" + size + "'");
+    EXPECT_EQ(o.code, 2) << size << ": " << o.text;
+    EXPECT_HAS(o.text, "--size needs WxH with even whole numbers in 16..7680");
+  }
+}
+
+TEST(CliBadInput, UnwritableOutIsReportedBeforeTheTrial) {
+  const fs::path d = TestDir();
+  WriteText(d / "file", "not a folder");
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "file" / "sub").string());
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_HAS(o.text, "--out: cannot create the output folder '" + (d / "file" / "sub").string() + "'");
+  EXPECT_LACKS(o.text, "->");  // no trial summary line: nothing ran
+}
+
+TEST(CliBadInput, ScenarioThatIsAFolderIsNamed) {
+  const fs::path d = TestDir();
+  fs::create_directories(d / "s.yaml");
+  const CliOutput o = Teletwin("run " + (d / "s.yaml").string());
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "is a folder, not a YAML file");
+  EXPECT_LACKS(o.text, "underflow");
+}
+
+TEST(CliBadInput, InspectTrailingCommaAndHexAreErrors) {
+  for (const std::string q : {"30,60,", "0x1E,60", ",30,60", "30,,60", "30,inf", "30, 60"}) {
+    const CliOutput o = Teletwin("inspect testarm '--q=" + q + "'");
+    EXPECT_EQ(o.code, 2) << q << ": " << o.text;
+    EXPECT_HAS(o.text, "is not a decimal number of degrees");
+  }
+  EXPECT_EQ(Teletwin("inspect testarm --q 30,-60.5").code, 0);
+}
+
+TEST(CliBadInput, ExperimentWithoutItsRequiredOptionsIsAUsageError) {
+  CliOutput o = Teletwin("experiment vms-positioning --trials 1");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_HAS(o.text, "--subjects N is required");
+  o = Teletwin("experiment vms-positioning --subjects 1");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_HAS(o.text, "--trials N is required");
+  o = Teletwin("experiment vms-positioning --subjects 4294967297 --trials 1");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_HAS(o.text, "--subjects must be in 1..1000, got 4294967297");
+}
+
+TEST(CliBadInput, SetMessagesNameTheSet) {
+  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --set robot.x=1");
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "--set robot.x: unknown key 'robot.x'");
+  EXPECT_LACKS(o.text, "operator[]");
+  o = Teletwin(std::string("run ") + kSmoke + " --set nosuch.key=1");
+  EXPECT_HAS(o.text, "--set nosuch.key: unknown key 'nosuch'");
+  EXPECT_LACKS(o.text, "smoke_testarm.yaml:");
+  o = Teletwin(std::string("run ") + kSmoke + " --set duration_s.x=1");
+  EXPECT_HAS(o.text, "--set duration_s.x: 'duration_s' is not a map");
+  EXPECT_LACKS(o.text, "operator[]");
+}
+
+// ---- suite: names checked, broken scenarios named, the summary always written ----
+
+TEST(CliBadInput, SuiteNeverWritesOutsideItsOutAndGoesOnPastBrokenScenarios) {
+  const fs::path d = TestDir();
+  const fs::path root = d / "root";
+  fs::copy(BadInputRoot(), root, fs::copy_options::recursive);
+  WriteText(root / "scenarios/a_escape.yaml", std::string(kTestArmScenario) + "default: true\nname: ../../escaped\n");
+  WriteText(root / "scenarios/b_broken.yaml", "robot: testarm\ndefault: true\nduration_s: [1\n");
+  WriteText(root / "scenarios/c_same_name.yaml", std::string(kTestArmScenario) + "default: true\nname: smoke_testarm\n");
+  const fs::path out = d / "deep" / "er" / "out";
+  const CliOutput o = RunCli("suite --out " + out.string(), "TELETWIN_DATA_DIR=" + root.string());
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "a_escape.yaml:10: key 'name': '../../escaped' cannot be a scenario name");
+  EXPECT_HAS(o.text, "b_broken.yaml:");
+  EXPECT_HAS(o.text, "YAML syntax error");
+  EXPECT_HAS(o.text, "scenario name 'smoke_testarm' is also the name of");
+  EXPECT_HAS(o.text, "1 scenarios run, 0 failed, 3 could not run");
+  // the good scenario ran; nothing was written beside or above --out
+  EXPECT_TRUE(fs::exists(out / "smoke_testarm" / "result.json")) << o.text;
+  EXPECT_TRUE(Files(d / "deep" / "er").size() == Files(out).size());
+  EXPECT_FALSE(fs::exists(d / "deep" / "escaped"));
+  const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
+  ASSERT_EQ(summary.size(), 4u);
+  int errors = 0;
+  for (const auto& s : summary) errors += s.contains("error");
+  EXPECT_EQ(errors, 3);
+}
+
+TEST(CliBadInput, RunRefusesANameThatLeavesItsFolder) {
+  const fs::path d = TestDir();
+  const std::string p = WriteText(d / "s.yaml", std::string(kTestArmScenario) + "name: ../x\n");
+  const CliOutput o = RunCli("run " + p, "cd " + d.string() + " && TELETWIN_DATA_DIR=" + BadInputRoot());
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "key 'name': '../x' cannot be a scenario name");
+  EXPECT_EQ(Files(d), std::vector<std::string>{"s.yaml"});
+}
+
+// ---- outputs: one run's results in a folder, the failure recorded with them ----
+
+TEST(CliBadInput, RerunWithoutVideoRemovesTheEarlierRunsOverlays) {
+  const fs::path d = TestDir();
+  const fs::path out = d / "out";
+  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --frame 0.5 " + (d / "a.png").string() +
+                         " --size 64x48");
+  ASSERT_EQ(o.code, 0) << o.text;
+  ASSERT_TRUE(fs::exists(out / "overlays.jsonl"));
+  o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string());
+  ASSERT_EQ(o.code, 0) << o.text;
+  EXPECT_FALSE(fs::exists(out / "overlays.jsonl")) << "a stale overlays.jsonl of the first run beside the second's result";
+  EXPECT_EQ(Files(out), (std::vector<std::string>{"result.json", "trajectory.csv"}));
+}
+
+TEST(CliBadInput, StillThatTheTrialNeverReachesIsRecordedAsTheFailure) {
+  // the waypoints are done well before 9.9 s: the trial ends (done), the still is never taken;
+  // the run still records its result, with that failure
+  const fs::path d = TestDir();
+  const fs::path out = d / "out";
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --frame 9.9 " + (d / "late.png").string() +
+                               " --size 64x48");
+  EXPECT_EQ(o.code, 1) << o.text;
+  const auto r = nlohmann::json::parse(ReadFile(out / "result.json"));
+  EXPECT_EQ(r["success"], false);
+  EXPECT_HAS(r["failure"].get<std::string>(), "before the frame's time");
+  EXPECT_EQ(r["termination"]["reason"].get<std::string>().rfind("done:", 0), 0u);
+  bool event = false;
+  for (const auto& e : r["events"]) event = event || e["kind"] == "render_failed";
+  EXPECT_TRUE(event);
+  EXPECT_FALSE(fs::exists(d / "late.png"));
+}
+
+// ---- render of a recorded trial ----
+
+class RenderBadInput : public ::testing::Test {
+ protected:
+  // one recorded trial with a video, shared by the tests below (copied per test)
+  static void SetUpTestSuite() {
+    recorded_ = fs::path(TELETWIN_TEST_BINARY_DIR) / "bad_input" / "recorded";
+    fs::remove_all(recorded_);
+    const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + recorded_.string() + " --video " +
+                                 (recorded_ / "v.mp4").string() + " --size 64x48 --fps 5");
+    ASSERT_EQ(o.code, 0) << o.text;
+  }
+  void SetUp() override {
+    dir_ = TestDir() / "trial";
+    fs::copy(recorded_, dir_, fs::copy_options::recursive);
+  }
+  CliOutput Render(const std::string& extra = "") {
+    return Teletwin("render " + (dir_ / "trajectory.csv").string() + " --video " + (dir_ / "re.mp4").string() + " " + extra);
+  }
+  void Edit(const std::string& file, const std::string& from, const std::string& to) {
+    std::string text = ReadFile(dir_ / file);
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    WriteText(dir_ / file, text);
+  }
+  static fs::path recorded_;
+  fs::path dir_;
+};
+fs::path RenderBadInput::recorded_;
+
+TEST_F(RenderBadInput, RecordedTrialRendersAgain) {
+  const CliOutput o = Render();
+  EXPECT_EQ(o.code, 0) << o.text;
+  EXPECT_TRUE(fs::exists(dir_ / "re.mp4"));
+}
+
+TEST_F(RenderBadInput, EmptySizeInResultJsonIsAnErrorNotACrash) {
+  Edit("result.json", "\"size\": [\n      64,\n      48\n    ]", "\"size\": []");
+  const CliOutput o = Render();
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "result.json: key 'render.size': expected [width, height], got []");
+  EXPECT_FALSE(fs::exists(dir_ / "re.mp4"));
+}
+
+TEST_F(RenderBadInput, MalformedOverlayLineNamesFileLineAndField) {
+  std::string text = ReadFile(dir_ / "overlays.jsonl");
+  const size_t second = text.find('\n') + 1;
+  text.insert(second, "{\"t\":0.1,\"overlays\":{\"spheres\":[{\"p\":[0,0],\"r\":1,\"rgba\":[1,1,1,1]}]}}\n");
+  WriteText(dir_ / "overlays.jsonl", text);
+  const CliOutput o = Render();
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "overlays.jsonl:2: field 'overlays.spheres[0].p': expected 3 numbers");
+}
+
+TEST_F(RenderBadInput, TrajectoryOfAnotherModelIsRefused) {
+  // the `# model:` line names another model (the same numbers of joints, other names): its
+  // columns are not the log's, so it is not rendered with the wrong robot
+  std::string arm = ReadFile(fs::path(BadInputRoot()) / "models/robots/testarm.xml");
+  for (const std::string j : {"J1", "J2"})
+    for (size_t at; (at = arm.find("\"" + j + "\"")) != std::string::npos;) arm.replace(at, 4, "\"A" + j + "\"");
+  const std::string other = WriteText(dir_ / "other.xml", arm);
+  Edit("trajectory.csv", "# model: models/scenes/testarm_scene.xml", "# model: " + other);
+  const CliOutput o = Render();
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "trajectory.csv:7: column 2 is 'qpos:J1' but model " + other + " has 'qpos:AJ1' there");
+  EXPECT_FALSE(fs::exists(dir_ / "re.mp4"));
+}
+
+TEST_F(RenderBadInput, FrameAfterTheLogEndsIsAnError) {
+  const CliOutput o = Teletwin("render " + (dir_ / "trajectory.csv").string() + " --frame 60 " + (dir_ / "x.png").string());
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "--frame 60.000000 " + (dir_ / "x.png").string() + ": the recorded trial");
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+}
+
+TEST_F(RenderBadInput, VideoNameWithoutMp4IsAUsageError) {
+  const CliOutput o = Teletwin("render " + (dir_ / "trajectory.csv").string() + " --video " + (dir_ / "re.avi").string());
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_HAS(o.text, "must end in .mp4");
+}
+
+}  // namespace
+}  // namespace teletwin

@@ -1,0 +1,129 @@
+// `teletwin import` on URDFs that are wrong (issue 17): negative masses and limits are errors, a
+// model MuJoCo refuses leaves what was at --out as it was; and a MuJoCo error during a trial ends
+// the trial with a recorded outcome instead of losing it.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "bad_input/bad_input_util.h"
+#include "importer/urdf_importer.h"
+#include "twin/multi_rate_loop.h"
+#include "twin/mujoco_model.h"
+
+namespace teletwin {
+namespace {
+namespace fs = std::filesystem;
+using namespace teletwin::test;
+
+constexpr const char* kArm = R"(<robot name="arm">
+  <link name="base_link"/>
+  <link name="l1"><inertial><mass value="MASS"/><inertia ixx="IXX" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="LOWER" upper="1" effort="10" velocity="VELOCITY"/></joint>
+</robot>
+)";
+
+std::string Arm(const std::string& mass, const std::string& velocity, const std::string& ixx = "0.01", const std::string& lower = "-1") {
+  std::string s = kArm;
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"MASS", mass}, {"VELOCITY", velocity}, {"IXX", ixx}, {"LOWER", lower}})
+    s.replace(s.find(key), key.size(), value);
+  return s;
+}
+
+std::string ImportError(const fs::path& dir, const std::string& urdf_text) {
+  const std::string urdf = WriteText(dir / "arm.urdf", urdf_text);
+  importer::ImportOptions o;
+  o.urdf_path = urdf;
+  o.out_path = (dir / "robots" / "arm.xml").string();
+  o.collision = importer::CollisionMode::kPrimitives;
+  return ErrorMessage([&] { importer::ImportUrdf(o); });
+}
+
+TEST(ImportBadInput, GoodArmImports) {
+  const fs::path d = TestDir();
+  importer::ImportOptions o;
+  o.urdf_path = WriteText(d / "arm.urdf", Arm("1", "2"));
+  o.out_path = (d / "robots" / "arm.xml").string();
+  o.collision = importer::CollisionMode::kPrimitives;
+  const importer::ImportResult r = importer::ImportUrdf(o);
+  EXPECT_EQ(r.arm_joints, std::vector<std::string>{"j1"});
+  EXPECT_TRUE(fs::exists(d / "robots" / "arm.xml"));
+}
+
+TEST(ImportBadInput, NegativeMassIsAnError) {
+  const std::string e = ImportError(TestDir(), Arm("-1", "2"));
+  EXPECT_HAS(e, "arm.urdf:3: link 'l1' <mass value='-1'>: a mass cannot be negative");
+}
+
+TEST(ImportBadInput, NegativeInertiaIsAnError) {
+  EXPECT_HAS(ImportError(TestDir(), Arm("1", "2", "-0.01")), "link 'l1' <inertia ixx='-0.01'>: a moment of inertia cannot be negative");
+}
+
+TEST(ImportBadInput, NegativeVelocityLimitIsAnError) {
+  const std::string e = ImportError(TestDir(), Arm("1", "-2"));
+  EXPECT_HAS(e, "arm.urdf:6: joint 'j1' <limit velocity='-2'>: a velocity limit cannot be negative");
+}
+
+TEST(ImportBadInput, LowerAboveUpperIsAnError) {
+  EXPECT_HAS(ImportError(TestDir(), Arm("1", "2", "0.01", "2")), "joint 'j1' <limit lower='2' upper='1'>: lower is above upper");
+}
+
+TEST(ImportBadInput, FolderAsUrdfIsNamed) {
+  const fs::path d = TestDir();
+  fs::create_directories(d / "x.urdf");
+  importer::ImportOptions o;
+  o.urdf_path = (d / "x.urdf").string();
+  o.out_path = (d / "robots" / "arm.xml").string();
+  EXPECT_HAS(ErrorMessage([&] { importer::ImportUrdf(o); }), "is not a regular file");
+}
+
+TEST(ImportBadInput, ModelMuJoCoRefusesLeavesTheEarlierModelInPlace) {
+  // a tiny mass MuJoCo refuses (below mjMINVAL); the model and scene already at the targets
+  // stay byte for byte, and no staged copy is left behind
+  const fs::path d = TestDir();
+  const std::string before_model = WriteText(d / "robots" / "arm.xml", "<mujoco model=\"earlier\"/>\n");
+  const std::string before_scene = WriteText(d / "scenes" / "arm_scene.xml", "<mujoco model=\"earlier_scene\"/>\n");
+  const std::string e = ImportError(d, Arm("1e-30", "2", "1e-30"));
+  EXPECT_HAS(e, "the model for " + (d / "robots" / "arm.xml").string() + " does not load in MuJoCo 2.2");
+  EXPECT_HAS(e, "nothing was written there");
+  EXPECT_EQ(ReadFile(before_model), "<mujoco model=\"earlier\"/>\n");
+  EXPECT_EQ(ReadFile(before_scene), "<mujoco model=\"earlier_scene\"/>\n");
+  for (const auto& sub : {"robots", "scenes"})
+    for (const auto& f : fs::directory_iterator(d / sub)) EXPECT_EQ(f.path().filename().string().rfind(".", 0), std::string::npos) << f.path();
+}
+
+// ---- a MuJoCo error inside a trial's loop ----
+
+// calls mju_error in its Update at t >= 0.05 s, as MuJoCo does on an engine error
+class RaisesMujocoError : public Plugin {
+ public:
+  std::string Name() const override { return "raiser"; }
+  double PeriodS() const override { return 0.01; }
+  PluginStatus Update(TickContext& ctx) override {
+    if (ctx.time_s >= 0.05) mju_error("engine trouble (test)");
+    return PluginStatus::kContinue;
+  }
+  void End(TickContext&) override { ended = true; }
+  bool ended = false;
+};
+
+TEST(LoopBadInput, MujocoErrorEndsTheTrialWithARecordedOutcome) {
+  ModelPtr m = LoadModel(BadInputRoot() + "/models/scenes/testarm_scene.xml");
+  DataPtr d = MakeData(m.get());
+  EventLog events;
+  MultiRateLoop loop(m.get(), d.get(), &events);
+  RaisesMujocoError raiser;
+  loop.Add(&raiser);
+  const LoopOutcome o = loop.Run(1.0);
+  EXPECT_EQ(o.reason, "mujoco_error");
+  EXPECT_HAS(o.detail, "engine trouble (test)");
+  EXPECT_NEAR(o.time_s, 0.05, 1e-9);
+  EXPECT_TRUE(raiser.ended) << "every plugin's End sees the final state";
+  ASSERT_FALSE(events.Events().empty());
+  EXPECT_EQ(events.Events().back().kind, "mujoco_error");
+}
+
+}  // namespace
+}  // namespace teletwin
