@@ -15,6 +15,8 @@ option(TELETWIN_BUILD_BENCH "build the Google Benchmark targets" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer for every target (docs/RELIABILITY.md); tests run
 # with the committed LeakSanitizer suppressions (tests/sanitizers/lsan.supp: Mesa's llvmpipe only)
 option(TELETWIN_SANITIZE "build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets of the input parsers (fuzz/CMakeLists.txt; clang only)
+option(TELETWIN_FUZZ "build the libFuzzer targets (clang)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -63,6 +65,9 @@ endif()
 if(TELETWIN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(TELETWIN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # install: libraries, headers, models, config, scenarios, and a CMake package config

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <stdexcept>
 
 #include "command.h"
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "teletwin " << command.name << ": " << e.what() << "\nusage: " << command.usage << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "teletwin " << command.name
+              << ": error: out of memory (an input beyond what this machine holds; docs/RELIABILITY.md lists teletwin's limits)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "teletwin " << command.name << ": error: " << e.what() << "\n";
     return 1;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -73,6 +74,7 @@ std::string OperatorFramesToCsv(const OperatorRecording& recording) {
 }
 
 OperatorRecording ReadOperatorCsv(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw std::runtime_error("operator recording '" + path + "' is a folder, not a file");
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open operator recording '" + path + "'");
   OperatorRecording rec;
@@ -159,6 +161,7 @@ std::string FeedbackToCsv(const FeedbackRecord& r) {
 }
 
 FeedbackRecord ReadFeedbackCsv(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw std::runtime_error("feedback recording '" + path + "' is a folder, not a file");
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open feedback recording '" + path + "'");
   FeedbackRecord r;

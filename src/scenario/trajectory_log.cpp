@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <istream>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -150,6 +151,10 @@ TrajectoryLog ReadTrajectoryLog(const std::string& path) {
   if (fs::is_directory(path, ec)) throw std::runtime_error("trajectory log '" + path + "' is a folder, not a trajectory.csv");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open trajectory log '" + path + "'");
+  return ReadTrajectoryLog(in, path);
+}
+
+TrajectoryLog ReadTrajectoryLog(std::istream& in, const std::string& path) {
   TrajectoryLog log;
   std::string line;
   int lineno = 0;

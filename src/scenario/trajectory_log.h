@@ -4,6 +4,7 @@
 // digits, so a log replays (and re-renders) the trial exactly. Samples are kept in a buffer
 // reserved at start, written atomically at the end.
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,8 @@ struct TrajectoryLog {
 // column for a missing or malformed header, a number that is not finite decimal, a row of the
 // wrong length, a time that does not increase, no rows, or a size beyond the limits above
 TrajectoryLog ReadTrajectoryLog(const std::string& path);
+// the same from a stream; `path` names it in messages
+TrajectoryLog ReadTrajectoryLog(std::istream& in, const std::string& path);
 
 // the column header of a model's log: time_s, qpos:<joint>[.<coordinate>]..., ctrl:<actuator>...
 std::vector<std::string> TrajectoryColumns(const mjModel* m);

@@ -251,7 +251,7 @@ void CheckKeys(const YAML::Node& n, const std::string& path, const std::string& 
 }
 
 // one document from text (the file's or a --set value's); `where` names it in messages
-YAML::Node ParseOneDocument(const std::string& text, const std::string& where, bool check_keys) {
+YAML::Node ParseOne(const std::string& text, const std::string& where, bool check_keys) {
   if (const size_t bad = FirstInvalidUtf8(text); bad != std::string::npos) {
     const size_t line = 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n'));
     throw ConfigError(where + ":" + std::to_string(line) + ": not UTF-8 text (byte " + std::to_string(bad) +
@@ -276,6 +276,8 @@ YAML::Node ParseOneDocument(const std::string& text, const std::string& where, b
 
 }  // namespace
 
+YAML::Node ParseYamlText(const std::string& text, const std::string& where) { return ParseOne(text, where, true); }
+
 YAML::Node LoadYamlFile(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -293,7 +295,7 @@ YAML::Node LoadYamlFile(const std::string& path) {
   std::string text(static_cast<size_t>(size), '\0');
   in.read(text.data(), static_cast<std::streamsize>(size));
   if (in.gcount() != static_cast<std::streamsize>(size)) throw ConfigError("cannot read '" + path + "': the file changed while read");
-  return ParseOneDocument(text, path, true);
+  return ParseYamlText(text, path);
 }
 
 void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource* source) {
@@ -303,7 +305,7 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource* 
   const std::string key = assignment.substr(0, eq);
   YAML::Node value;
   try {
-    value = ParseOneDocument(assignment.substr(eq + 1), "--set " + key, true);
+    value = ParseYamlText(assignment.substr(eq + 1), "--set " + key);
   } catch (const ConfigError& e) {
     throw ConfigError("--set " + key + ": value '" + assignment.substr(eq + 1) + "' is not one valid YAML value (" + e.what() + ")");
   }

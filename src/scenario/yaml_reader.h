@@ -77,6 +77,8 @@ inline constexpr size_t kMaxYamlListItems = 100000;        // items of one list 
 // given twice in one map, a key that is not a plain string or nesting deeper than kMaxYamlDepth
 // is a ConfigError naming the file and line
 YAML::Node LoadYamlFile(const std::string& path);
+// the same rules for text (a file's bytes or a --set value); `where` names it in messages
+YAML::Node ParseYamlText(const std::string& text, const std::string& where);
 
 // reads a list of numbers at `node` (full dotted key `full_key`, for messages) with the same
 // rules as YamlMap::Numbers; size_required 0 means any non-empty size

@@ -199,17 +199,13 @@ TEST(CliBadInput, StillThatTheTrialNeverReachesIsRecordedAsTheFailure) {
 
 class RenderBadInput : public ::testing::Test {
  protected:
-  // one recorded trial with a video, shared by the tests below (copied per test)
-  static void SetUpTestSuite() {
-    recorded_ = fs::path(TELETWIN_TEST_BINARY_DIR) / "bad_input" / "recorded";
-    fs::remove_all(recorded_);
-    const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + recorded_.string() + " --video " +
-                                 (recorded_ / "v.mp4").string() + " --size 64x48 --fps 5");
-    ASSERT_EQ(o.code, 0) << o.text;
-  }
+  // a recorded trial with a video of its own (ctest runs each test in its own process, in
+  // parallel: nothing is shared between tests)
   void SetUp() override {
     dir_ = TestDir() / "trial";
-    fs::copy(recorded_, dir_, fs::copy_options::recursive);
+    const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + dir_.string() + " --video " + (dir_ / "v.mp4").string() +
+                                 " --size 64x48 --fps 5");
+    ASSERT_EQ(o.code, 0) << o.text;
   }
   CliOutput Render(const std::string& extra = "") {
     return Teletwin("render " + (dir_ / "trajectory.csv").string() + " --video " + (dir_ / "re.mp4").string() + " " + extra);
@@ -221,10 +217,8 @@ class RenderBadInput : public ::testing::Test {
     text.replace(at, from.size(), to);
     WriteText(dir_ / file, text);
   }
-  static fs::path recorded_;
   fs::path dir_;
 };
-fs::path RenderBadInput::recorded_;
 
 TEST_F(RenderBadInput, RecordedTrialRendersAgain) {
   const CliOutput o = Render();

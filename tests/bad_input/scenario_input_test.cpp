@@ -156,6 +156,14 @@ TEST_F(ScenarioInput, RobotOfTheSceneMustBeTheScenarios) {
   EXPECT_HAS(e, p + ": key 'scene': 'models/scenes/testarm_scene.xml' holds robot 'testarm', but the scenario's robot is 'otherarm'");
 }
 
+TEST_F(ScenarioInput, ReplayFileThatIsAFolderIsNamed) {
+  fs::create_directories(dir_ / "rec.csv");
+  const std::string p = Write("r.yaml", std::string(kTestArmScenario) + "operator: {model: replay, file: " + (dir_ / "rec.csv").string() + "}\n");
+  const std::string e = LoadError(p);
+  EXPECT_HAS(e, p + ":9: key 'operator.file': operator recording '" + (dir_ / "rec.csv").string() + "' is a folder");
+  EXPECT_LACKS(e, "underflow");
+}
+
 TEST_F(ScenarioInput, DayLongTrialAtTinyStepIsRefusedUpFront) {
   const std::string p = Write("long.yaml", kTestArmScenario);
   const std::string e = LoadError(p, {"duration_s=86400", "physics.timestep_s=1e-6"});

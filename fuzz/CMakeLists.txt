@@ -1,0 +1,34 @@
+# libFuzzer targets for the parsers of outside input (docs/RELIABILITY.md). Debian's clang only:
+#   cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DTELETWIN_FUZZ=ON \
+#         -DTELETWIN_BUILD_TESTS=OFF -DTELETWIN_BUILD_BENCH=OFF
+#   cmake --build build-fuzz --target fuzz_targets
+#   build-fuzz/fuzz/fuzz_yaml -max_total_time=60 fuzz/corpus/yaml
+# Each target compiles just the parser's own sources, instrumented, with ASan and UBSan; the seed
+# corpora are in fuzz/corpus/<target>/. Inputs that once crashed or hung are kept as tests of the
+# normal suite (tests/bad_input/).
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "TELETWIN_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++; Debian packages clang, libclang-rt-14-dev)")
+endif()
+set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(src ${PROJECT_SOURCE_DIR}/src)
+
+function(teletwin_fuzz_target name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp ${F_SOURCES})
+  target_include_directories(${name} PRIVATE ${src} ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${fuzz_flags})
+  target_link_options(${name} PRIVATE ${fuzz_flags})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  set_property(GLOBAL APPEND PROPERTY TELETWIN_FUZZ_TARGETS ${name})
+endfunction()
+
+# the scenario reader's YAML rules and --set
+teletwin_fuzz_target(fuzz_yaml SOURCES ${src}/scenario/yaml_reader.cpp LIBS yaml-cpp)
+# overlays.jsonl lines: OverlaysFromJson and CameraFromJson
+teletwin_fuzz_target(fuzz_overlays SOURCES ${src}/scenario/overlay_json.cpp
+                     LIBS nlohmann_json::nlohmann_json Eigen3::Eigen mujoco::mujoco)
+# trajectory.csv
+teletwin_fuzz_target(fuzz_trajectory SOURCES ${src}/scenario/trajectory_log.cpp LIBS mujoco::mujoco Eigen3::Eigen)
+
+get_property(targets GLOBAL PROPERTY TELETWIN_FUZZ_TARGETS)
+add_custom_target(fuzz_targets DEPENDS ${targets})
