@@ -112,7 +112,9 @@ OverlayList OverlaysFromJson(const json& j, int nq) {
   OverlayList o;
   if (!j.is_object()) Bad("overlays", "expected an object, got " + Kind(j));
   static const char* const kLists[] = {"spheres", "segments", "arrows", "boxes", "quads", "texts", "ghosts"};
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
+    const json& value = item.value();
     if (std::find_if(std::begin(kLists), std::end(kLists), [&](const char* k) { return key == k; }) == std::end(kLists))
       Bad("overlays." + key, "unknown kind of overlay (spheres, segments, arrows, boxes, quads, texts, ghosts)");
     if (!value.is_array()) Bad("overlays." + key, "expected a list, got " + Kind(value));

@@ -214,11 +214,12 @@ TrialResult Trial::Run() {
   // what the trial was asked to render and could not is a failure of the run, recorded with it
   if (video_) {
     std::string problem;
+    const std::vector<StillRequest> missed = video_->MissedStills();
     if (!video_->Error().empty()) problem = "rendering failed " + video_->Error();
-    for (const auto& st : video_->MissedStills())
-      if (problem.empty())
-        problem = "--frame " + std::to_string(st.time_s) + " " + st.path + ": the trial ended at " +
-                  std::to_string(r.outcome.time_s) + " s, before the frame's time";
+    else if (!missed.empty())
+      problem = "--frame " + std::to_string(missed[0].time_s) + " " + missed[0].path + ": the trial ended at " +
+                std::to_string(r.outcome.time_s) + " s, before the frame's time" +
+                (missed.size() > 1 ? " (and " + std::to_string(missed.size() - 1) + " more stills)" : "");
     if (!problem.empty()) {
       events_.Add(r.outcome.time_s, "render_failed", "video", problem);
       if (r.success || r.failure.empty()) r.failure = problem;

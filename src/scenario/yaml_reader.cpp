@@ -250,6 +250,44 @@ void CheckKeys(const YAML::Node& n, const std::string& path, const std::string& 
   }
 }
 
+// the line (1-based) where a second document begins, 0 if there is none: a `---` line after
+// content, or content after a `...` line. Block content is indented below a document's root, so
+// a line beginning with `---` or `...` in the first column is always a marker.
+int SecondDocumentLine(const std::string& text) {
+  bool content = false, ended = false;
+  int lineno = 0;
+  size_t at = 0;
+  while (at <= text.size()) {
+    const size_t nl = std::min(text.find('\n', at), text.size());
+    std::string line = text.substr(at, nl - at);
+    at = nl + 1;
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto marker = [&](const char* m) {
+      return line.rfind(m, 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+    };
+    const size_t first = line.find_first_not_of(" \t");
+    const bool blank = first == std::string::npos || line[first] == '#';
+    if (marker("---")) {
+      // `--- value` opens a document with content on the marker's own line
+      const std::string rest = line.substr(3);
+      const size_t r = rest.find_first_not_of(" \t");
+      const bool inline_content = r != std::string::npos && rest[r] != '#';
+      if (content || ended) return lineno;
+      content = content || inline_content;
+      continue;
+    }
+    if (marker("...")) {
+      ended = content;
+      continue;
+    }
+    if (blank || line[0] == '%') continue;  // comments, blank lines, directives
+    if (ended) return lineno;
+    content = true;
+  }
+  return 0;
+}
+
 // one document from text (the file's or a --set value's); `where` names it in messages
 YAML::Node ParseOne(const std::string& text, const std::string& where, bool check_keys) {
   if (const size_t bad = FirstInvalidUtf8(text); bad != std::string::npos) {
@@ -257,21 +295,22 @@ YAML::Node ParseOne(const std::string& text, const std::string& where, bool chec
     throw ConfigError(where + ":" + std::to_string(line) + ": not UTF-8 text (byte " + std::to_string(bad) +
                       "); YAML files and values must be UTF-8");
   }
-  std::vector<YAML::Node> docs;
+  if (const int line = SecondDocumentLine(text); line > 0)
+    throw ConfigError(where + ":" + std::to_string(line) + ": a second YAML document ('---' or '...' and more); " +
+                      "teletwin reads exactly one document per file");
+  // YAML::Load reads the first document only (YAML::LoadAll loops forever on input such as ", ]":
+  // yaml-cpp 0.7, fixed upstream in PR 1319)
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    doc = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(where + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
     throw ConfigError(where + ": cannot read YAML: " + e.msg);
   }
-  if (docs.size() > 1)
-    throw ConfigError(where + ":" + std::to_string(docs[1].Mark().line + 1) + ": a second YAML document ('---'); " +
-                      "teletwin reads exactly one document per file");
-  if (docs.empty()) return YAML::Node();
-  if (check_keys) CheckKeys(docs[0], where, "", 0);
-  return docs[0];
+  if (check_keys) CheckKeys(doc, where, "", 0);
+  return doc;
 }
 
 }  // namespace

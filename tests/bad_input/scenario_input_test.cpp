@@ -55,7 +55,16 @@ TEST_F(ScenarioInput, DuplicateKeyInSetValueIsAnError) {
 TEST_F(ScenarioInput, MultiDocumentFileIsAnError) {
   const std::string p = Write("multi.yaml", std::string(kTestArmScenario) + "---\nrobot: testarm\n");
   const std::string e = LoadError(p);
-  EXPECT_HAS(e, p + ":10: a second YAML document");
+  EXPECT_HAS(e, p + ":9: a second YAML document");
+  // content after an end marker, too; a leading `---` and a trailing `...` are one document
+  EXPECT_HAS(LoadError(Write("multi2.yaml", std::string(kTestArmScenario) + "...\nrobot: testarm\n")), ":10: a second YAML document");
+  EXPECT_EQ(LoadScenario(Write("one.yaml", "---\n" + std::string(kTestArmScenario) + "...\n# end\n")).robot, "testarm");
+}
+
+TEST_F(ScenarioInput, InputThatHungYamlCppLoadAllIsAnError) {
+  // found by fuzz_yaml: YAML::LoadAll loops forever on ", ]" (yaml-cpp 0.7)
+  EXPECT_HAS(LoadError(Write("comma.yaml", ", ]\n")), "a scenario must be a map of keys");
+  EXPECT_HAS(LoadError(Write("comma2.yaml", std::string(kTestArmScenario)), {"duration_s=, 3]"}), "--set duration_s");
 }
 
 TEST_F(ScenarioInput, FolderInsteadOfFileNamesIt) {
