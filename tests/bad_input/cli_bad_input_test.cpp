@@ -162,6 +162,15 @@ TEST(CliBadInput, RunRefusesANameThatLeavesItsFolder) {
   EXPECT_EQ(Files(d), std::vector<std::string>{"s.yaml"});
 }
 
+TEST(CliBadInput, NonUtf8FilePathIsWrittenReplacedNotAFailureAfterTheTrial) {
+  const fs::path d = TestDir();
+  const std::string p = WriteText(d / "caf\xe9.yaml", std::string(kTestArmScenario) + "name: cafe\n");
+  const CliOutput o = Teletwin("run '" + p + "' --out " + (d / "out").string());
+  EXPECT_EQ(o.code, 0) << o.text;
+  const auto r = nlohmann::json::parse(ReadFile(d / "out" / "result.json"));
+  EXPECT_HAS(r["scenario_file"].get<std::string>(), "caf\xef\xbf\xbd.yaml");  // U+FFFD in place of the byte
+}
+
 // ---- outputs: one run's results in a folder, the failure recorded with them ----
 
 TEST(CliBadInput, RerunWithoutVideoRemovesTheEarlierRunsOverlays) {

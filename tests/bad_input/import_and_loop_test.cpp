@@ -94,6 +94,19 @@ TEST(ImportBadInput, ModelMuJoCoRefusesLeavesTheEarlierModelInPlace) {
     for (const auto& f : fs::directory_iterator(d / sub)) EXPECT_EQ(f.path().filename().string().rfind(".", 0), std::string::npos) << f.path();
 }
 
+TEST(ImportBadInput, OversizedMeshIsRefusedBeforeReading) {
+  // a 65 MiB mesh (sparse: its size is all that is looked at) is refused by size, before assimp
+  // allocates for it (a 125 MB mesh took 5 GB and 100 s)
+  const fs::path d = TestDir();
+  WriteText(d / "big.stl", "solid big\n");
+  fs::resize_file(d / "big.stl", 65u << 20);
+  std::string urdf = Arm("1", "2");
+  const std::string box = "<box size=\"0.1 0.1 0.1\"/>";
+  urdf.replace(urdf.find(box), box.size(), "<mesh filename=\"big.stl\"/>");
+  const std::string e = ImportError(d, urdf);
+  EXPECT_HAS(e, "big.stl' has " + std::to_string(65u << 20) + " bytes; teletwin imports meshes of at most");
+}
+
 // ---- a MuJoCo error inside a trial's loop ----
 
 // calls mju_error in its Update at t >= 0.05 s, as MuJoCo does on an engine error
