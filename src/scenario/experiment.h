@@ -53,6 +53,7 @@ struct ExperimentInfo {
   std::string name, summary;
   ExperimentFn run;
   std::vector<PairedComparison> paired;  // reported in summary.json `paired`
+  std::vector<std::string> required_options = {"--subjects", "--trials"};  // the command line must give these
   ExperimentTablesFn write_tables;  // empty: WriteExperimentTables (trials.csv, summary.csv, summary.json)
 };
 

@@ -298,6 +298,7 @@ void RegisterCatching(Registry& registry) {
   info.name = "catching";
   info.summary = "seed 002: throws at the KR6 in both ball modes (physical, seed); --throws N per mode; throws.csv, summary.json";
   info.run = RunCatching;
+  info.required_options = {"--throws"};
   info.write_tables = WriteCatchingTables;
   registry.AddExperiment(std::move(info), origin);
 }
