@@ -8,6 +8,7 @@
 
 #include "robots/kr6/kr6.h"
 #include "scenario/trial.h"
+#include "trial_timing.h"
 #include "seeds/seed002/pure/catching_commander.h"
 
 namespace {
@@ -59,17 +60,7 @@ BENCHMARK(BM_InterceptionPlanInfeasible)->Unit(benchmark::kMicrosecond);
 
 // a whole catching trial (launch, catch, hold, drop, rest) in each ball mode: real-time factor
 void TrialRtf(benchmark::State& state, const char* mode) {
-  double sim = 0, wall = 0, ticks = 0;
-  for (auto _ : state) {
-    Trial t(LoadScenario(kLaunch, {std::string("plugins.0.mode=") + mode}));
-    const auto t0 = std::chrono::steady_clock::now();
-    const TrialResult r = t.Run();
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    sim += r.outcome.time_s;
-    ticks += static_cast<double>(r.outcome.ticks);
-  }
-  state.counters["real_time_factor"] = sim / wall;
-  state.counters["us_per_tick"] = 1e6 * wall / ticks;
+  bench::TrialRealTimeFactor(state, kLaunch, 0, {std::string("plugins.0.mode=") + mode});
 }
 void BM_CatchingTrialPhysical(benchmark::State& state) { TrialRtf(state, "physical"); }
 void BM_CatchingTrialSeed(benchmark::State& state) { TrialRtf(state, "seed"); }
