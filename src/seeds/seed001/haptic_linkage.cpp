@@ -24,9 +24,9 @@ HapticLinkage::HapticLinkage(std::string name, HapticLinkageConfig config, const
       events_(events),
       proxy_(config_.haptic.ntp_step_m, config_.haptic.max_ntp_steps_per_tick),
       saturator_(config_.haptic.max_force_N),
-      channels_(MakeHapticChannels()),
       phase_start_s_(haptic::kPourPhases + 2, std::nan("")),
-      phase_path_m_(haptic::kPourPhases + 2, 0.0) {
+      phase_path_m_(haptic::kPourPhases + 2, 0.0),
+      channels_(MakeHapticChannels()) {
   haptic::ValidateConfig(config_.haptic);
   haptic::ValidateMapping(config_.mapping);
   if (!device_) throw std::invalid_argument("haptic_linkage needs an operator device (operator.model)");
@@ -46,7 +46,6 @@ void HapticLinkage::Start(TickContext& ctx) {
   P_r_S_ = X.translation();
   axis_S_ = X.linear().col(2);
   R_S0_ = X.linear();
-  P_r_M_ = haptic::MapPointToMaster(config_.mapping, P_r_S_);
   // the task starts with the gripper open (section 4, phase 1: "close its gripper to pick up tube A")
   gripper_closed_ = !config_.open_gripper_at_start && s.gripper_m < 0.5 * config_.gripper_open_m;
   if (config_.open_gripper_at_start) port_->SendGripper(ctx.time_s, config_.gripper_open_m);
@@ -126,27 +125,24 @@ PluginStatus HapticLinkage::Update(TickContext& ctx) {
   if (s.valid) {
     const Pose X = ControlPoint(s.q_rad);
     const Vec3 tip = X.translation();
-    if (have_prev_tip_) {
-      const double step = (tip - prev_tip_).norm();
-      path_m_ += step;
-      if (phase_ >= 0 && phase_ <= haptic::kPourPhases) phase_path_m_[static_cast<size_t>(phase_)] += step;
-    }
-    prev_tip_ = tip;
-    have_prev_tip_ = true;
+    // P_r_S_ holds the previous sample (Start set it from the port's state at activation)
+    const double step = (tip - P_r_S_).norm();
+    path_m_ += step;
+    if (phase_ <= haptic::kPourPhases) phase_path_m_[static_cast<size_t>(phase_)] += step;
     P_r_S_ = tip;
     axis_S_ = X.linear().col(2);
     min_fingertip_z_ = std::min(min_fingertip_z_, (tip + axis_S_ * (config_.fingertip_m - config_.control_point_m)).z());
-    P_r_M_ = haptic::MapPointToMaster(config_.mapping, P_r_S_);
   }
 
   // the reflected force: eq. 2 (spring) + eq. 3 (tool), saturated (section 3)
-  F_s_ = config_.spring ? haptic::LinkageForce(P_r_M_, P_M_, config_.haptic.spring_N_per_m) : Vec3::Zero();
-  F_n_ = Vec3::Zero();
+  const Vec3 P_r_M = haptic::MapPointToMaster(config_.mapping, P_r_S_);  // eq. 1a inverted
+  const Vec3 F_s = config_.spring ? haptic::LinkageForce(P_r_M, P_M_, config_.haptic.spring_N_per_m) : Vec3::Zero();
+  Vec3 F_n = Vec3::Zero();
   if (tool_active_) {
     const haptic::NtpResult ntp = proxy_.Update(P_M_);
-    F_n_ = haptic::ToolForce(ntp.C_Master_m, P_M_, config_.haptic.tool_stiffness_N_per_m);
+    F_n = haptic::ToolForce(ntp.C_Master_m, P_M_, config_.haptic.tool_stiffness_N_per_m);
   }
-  const haptic::SaturatedForce f = saturator_.Apply(F_s_, F_n_);
+  const haptic::SaturatedForce f = saturator_.Apply(F_s, F_n);
   force_ = f.f_Master_N;
   saturated_ = f.saturated;
   max_force_ = std::max(max_force_, force_.norm());
@@ -171,8 +167,7 @@ PluginStatus HapticLinkage::Update(TickContext& ctx) {
       }
     }
   }
-  if (phase_ > haptic::kPourPhases) return PluginStatus::kContinue;  // the monitor ends the trial
-  return PluginStatus::kContinue;
+  return PluginStatus::kContinue;  // the pour monitor ends the trial
 }
 
 void HapticLinkage::ReportMetrics(std::map<std::string, double>& m) const {

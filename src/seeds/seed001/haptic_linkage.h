@@ -68,15 +68,6 @@ class HapticLinkage : public Plugin, public FeedbackSource, public OverlaySource
   void PublishFeedback(double now_s, OperatorFeedback& feedback) const override;
   void AddOverlays(render::OverlayList& overlays) const override;
 
-  // state, for tests and the experiment
-  int Phase() const { return phase_; }
-  const Vec3& Force() const { return force_; }
-  bool Halted() const { return halted_; }
-  long Saturations() const { return saturator_.Saturations(); }
-  const haptic::ToolProxy& Proxy() const { return proxy_; }
-  bool ToolActive() const { return tool_active_; }
-  double PathLength() const { return path_m_; }
-
  private:
   Pose ControlPoint(const VecX& q) const;  // X_Base_control (flange pose moved along z)
   void EnterPhase(double now_s, int phase, const Vec3& P_M);
@@ -105,14 +96,12 @@ class HapticLinkage : public Plugin, public FeedbackSource, public OverlaySource
   int halts_ = 0, ik_failures_ = 0, device_faults_ = 0;
   double next_command_s_ = 0;
   VecX q_cmd_;
-  Vec3 P_M_ = Vec3::Zero(), P_r_S_ = Vec3::Zero(), P_r_M_ = Vec3::Zero(), axis_S_ = Vec3::UnitZ();
-  Vec3 force_ = Vec3::Zero(), F_s_ = Vec3::Zero(), F_n_ = Vec3::Zero();
+  Vec3 P_M_ = Vec3::Zero(), P_r_S_ = Vec3::Zero(), axis_S_ = Vec3::UnitZ();  // P_r_S_: the measured point, robot frame
+  Vec3 force_ = Vec3::Zero();
   bool saturated_ = false;
   double max_force_ = 0;
   double min_fingertip_z_ = 1e9;  // the measured fingertips' lowest height (m)
   double path_m_ = 0;
-  bool have_prev_tip_ = false;
-  Vec3 prev_tip_ = Vec3::Zero();
   HapticChannels channels_;
 };
 

@@ -81,6 +81,8 @@ Mat3 HapticOperatorModel::StylusRotation(double tilt) const {
   return seen_.R_Slave_Master.transpose() * Q * seen_.R_Slave_Master;
 }
 
+Vec3 HapticOperatorModel::StepTarget(const Step& s) const { return s.pour_target ? PourRimCentre(s.tilt_rad) : s.target_S; }
+
 Vec3 HapticOperatorModel::PourRimCentre(double tilt) const {
   // the lowest rim point held pour_height above tube B's rim, pour_lead before its axis; the
   // rim's centre is r (cos tilt along dir, -sin tilt down) away from it (the tube's geometry, as
@@ -148,7 +150,7 @@ double HapticOperatorModel::PlanPosition(double t, const Vec3& target_S, double 
 }
 
 void HapticOperatorModel::PlanMove(double t, const Step& s) {
-  const Vec3 target = s.pour_target ? PourRimCentre(s.tilt_rad) : s.target_S;
+  const Vec3 target = StepTarget(s);
   const HapticSubject& h = c_.subject;
   const double tilt_now = TiltAt(t);
   const double T_rot =
@@ -190,7 +192,7 @@ void HapticOperatorModel::Advance(double t) {
         break;
       case Act::kMove:
         if (t >= look_at_) {
-          const Vec3 target = s.pour_target ? PourRimCentre(s.tilt_rad) : s.target_S;
+          const Vec3 target = StepTarget(s);
           const double tilt_seen = std::acos(std::clamp(-seen_.robot_axis.z(), -1.0, 1.0));
           const bool pos_ok = (target - seen_.robot_tip_m).norm() <= s.tol_m;
           const bool tilt_ok = std::abs(tilt_seen - s.tilt_rad) <= c_.tol_tilt_deg * M_PI / 180;
@@ -243,6 +245,9 @@ void HapticOperatorModel::Advance(double t) {
 void HapticOperatorModel::Integrate(double t_to) {
   const HapticSubject& h = c_.subject;
   const double m = h.hand_mass_kg, K = h.hand_stiffness_N_m, B = 2 * h.damping_ratio * std::sqrt(K * m);
+  // the wrist turns the stylus about a centre wrist_radius above its gimbal: the uncompensated
+  // part of that arc moves the tip
+  const Vec3 r_wg = ToDevice(-h.wrist_radius_m * Vec3::UnitZ());
   while (t_ + 1e-12 < t_to) {
     const double dt = std::min(c_.substep_s, t_to - t_);
     const double tau = std::clamp((t_ - move_t0_) / move_T_, 0.0, 1.0);
@@ -250,9 +255,6 @@ void HapticOperatorModel::Integrate(double t_to) {
     const double bell = 16 * tau * tau * (1 - tau) * (1 - tau);
     const double tilt = TiltAt(t_);
     Vec3 eq = eq_from_ + (eq_to_ - eq_from_) * sj + bow_ * bell;
-    // the wrist turns the stylus about a centre wrist_radius above its gimbal: the uncompensated
-    // part of that arc moves the tip
-    const Vec3 r_wg = ToDevice(-h.wrist_radius_m * Vec3::UnitZ());
     eq += (1 - h.wrist_compensation) * (StylusRotation(tilt) - Mat3::Identity()) * r_wg;
     for (size_t i = 0; i < 3; ++i)
       eq[static_cast<Eigen::Index>(i)] += h.tremor_m * std::sin(2 * M_PI * tremor_hz_[i] * t_ + tremor_phase_[i]);

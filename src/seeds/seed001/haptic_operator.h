@@ -109,6 +109,7 @@ class HapticOperatorModel : public OperatorDevice {
   Vec3 ToDevice(const Vec3& v_S) const { return seen_.R_Slave_Master.transpose() * v_S; }
   Mat3 StylusRotation(double tilt) const;
   Vec3 PourRimCentre(double tilt) const;
+  Vec3 StepTarget(const Step& s) const;  // the controlled point's target of a move
 
   HapticOperatorConfig c_;
   Rng rng_;
@@ -136,7 +137,6 @@ class HapticOperatorModel : public OperatorDevice {
   double look_at_ = -1;            // when the subject looks after a submovement
   std::array<double, 3> tremor_phase_{}, tremor_hz_{};
   uint32_t buttons_ = 0;
-  double release_at_ = -1;
   double pour_started_ = -1, dry_since_ = -1;
   // metrics
   int submovements_ = 0, total_corrections_ = 0;

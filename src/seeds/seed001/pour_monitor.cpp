@@ -56,16 +56,14 @@ void PourMonitor::Start(TickContext& ctx) {
   bore_a_ = Bore(ctx.d, tube_a_);
   bore_b_ = Bore(ctx.d, tube_b_);
   prev_rim_ = bore_a_.RimCentre();
-  have_prev_ = true;
 }
 
 PluginStatus PourMonitor::Update(TickContext& ctx) {
   const double dt = ctx.period_s, now = ctx.time_s;
   bore_a_ = Bore(ctx.d, tube_a_);
   const Vec3 rim = bore_a_.RimCentre();
-  const Vec3 v_lip = have_prev_ ? Vec3((rim - prev_rim_) / dt) : Vec3::Zero();
+  const Vec3 v_lip = (rim - prev_rim_) / dt;  // Start set prev_rim_
   prev_rim_ = rim;
-  have_prev_ = true;
   const double before = liquid_.VolumeA();
   liquid_.Step(dt, bore_a_, v_lip, bore_b_);
   if (liquid_.VolumeA() < before && first_outflow_s_ < 0) {
@@ -92,8 +90,7 @@ PluginStatus PourMonitor::Update(TickContext& ctx) {
   if (left_hole_ && !seated && !touched && v_lip.norm() < 0.01) {
     if (loose_since_s_ < 0) loose_since_s_ = now;
     if (now - loose_since_s_ >= config_.release_s) {
-      const Vec3 d = origin - hole_a_floor_;
-      reason_ = std::hypot(d.x(), d.y()) < 0.01 ? "tube A jammed in its hole" : "tube A dropped";
+      reason_ = std::hypot(off.x(), off.y()) < 0.01 ? "tube A jammed in its hole" : "tube A dropped";
       return PluginStatus::kFailed;
     }
   } else {
@@ -103,8 +100,8 @@ PluginStatus PourMonitor::Update(TickContext& ctx) {
     reason_ = "tube A fell off the table";
     return PluginStatus::kFailed;
   }
-  poured_ = poured_ || first_outflow_s_ >= 0;
-  if (poured_ && seated_ && left_hole_ && !touched) {
+  const bool poured = first_outflow_s_ >= 0;
+  if (poured && seated_ && left_hole_ && !touched) {
     if (released_since_s_ < 0) released_since_s_ = now;
     if (now - released_since_s_ >= config_.release_s) {
       done_s_ = now;

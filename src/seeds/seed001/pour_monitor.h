@@ -65,7 +65,7 @@ class PourMonitor : public Plugin, public FeedbackSource, public OverlaySource {
   haptic::PouringLiquid liquid_;
   haptic::TubeBore bore_a_, bore_b_;
   Vec3 prev_rim_ = Vec3::Zero();
-  bool have_prev_ = false, poured_ = false, seated_ = false, left_hole_ = false;
+  bool seated_ = false, left_hole_ = false;
   double released_since_s_ = -1, loose_since_s_ = -1, done_s_ = -1, max_tilt_rad_ = 0, first_outflow_s_ = -1;
   Vec3 stream_offset_ = Vec3::Zero();  // where the latest parcel crossed tube B's rim plane, from B's axis
   PourChannels channels_;

@@ -26,7 +26,7 @@ namespace {
 //            max_ntp_steps_per_tick}
 //   mapping: {R (3 rows of 3), C_M_m, C_S_m}
 //   safety: {joint_margin_deg, ground_margin_mm}
-void ReadHapticParams(YamlMap& root, const YamlSource* src, const std::string& prefix, HapticLinkageConfig& c) {
+void ReadHapticParams(YamlMap& root, HapticLinkageConfig& c) {
   if (auto h = root.Map("haptic")) {
     haptic::HapticConfig& k = c.haptic;
     h->Number("scale_k", k.scale_k, 0.01, 100);
@@ -70,7 +70,7 @@ void Seed001Defaults(HapticLinkageConfig& c) {
   YamlSource src{path, {}};
   const YAML::Node y = LoadYamlFile(path);
   YamlMap root(y, &src, "");
-  ReadHapticParams(root, &src, "", c);
+  ReadHapticParams(root, c);
   for (const char* k : {"rates", "table1", "experiment"}) root.Raw(k);
   root.Finish();
 }
@@ -92,7 +92,7 @@ std::unique_ptr<Plugin> MakeHapticLinkage(const PluginSpec& spec, TrialContext& 
   YamlMap p = PluginParams(ctx.scenario, spec);
   HapticLinkageConfig c;
   Seed001Defaults(c);
-  ReadHapticParams(p, &ctx.scenario.source, spec.key + ".", c);
+  ReadHapticParams(p, c);
   p.Bool("spring", c.spring);
   p.Bool("tools", c.tools);
   p.Number("control_point_m", c.control_point_m, -1, 1);
@@ -239,9 +239,12 @@ void Register_seed001(Registry& registry) {
   registry.AddOperator("haptic_operator", MakeHapticOperator, origin);
   // the seed's comparisons (section 4): the spring (S-NA, S-A against NS-NA, NS-A) and the tools
   // (NS-A, S-A against NS-NA, S-NA), on paired trials
-  registry.AddExperiment({"pouring", "seed 001: haptic virtual linkage and virtual tools, pouring between tubes in four modes", RunPouring,
-                          {{"S-NA", "NS-NA"}, {"NS-A", "NS-NA"}, {"S-A", "NS-A"}, {"S-A", "S-NA"}}},
-                         origin);
+  ExperimentInfo info;
+  info.name = "pouring";
+  info.summary = "seed 001: haptic virtual linkage and virtual tools, pouring between tubes in four modes";
+  info.run = RunPouring;
+  info.paired = {{"S-NA", "NS-NA"}, {"NS-A", "NS-NA"}, {"S-A", "NS-A"}, {"S-A", "S-NA"}};
+  registry.AddExperiment(std::move(info), origin);
 }
 
 }  // namespace teletwin

@@ -24,7 +24,7 @@ namespace {
 //   mapping: {alpha, scale_rotation, orientation_mode, R_hr (3 rows of 3)}, filter: {window, trim},
 //   movel: {tool_speed_m_s, tool_accel_m_s2}, gripper_trigger: {close_threshold, open_threshold}
 // The descriptive keys of the file that only document the seed are consumed by name.
-void ReadTeleopParams(YamlMap& root, const YamlSource* src, const std::string& prefix, VrTeleopConfig& c) {
+void ReadTeleopParams(YamlMap& root, VrTeleopConfig& c) {
   auto consume = [](YamlMap& m, std::initializer_list<const char*> keys) {
     for (const char* k : keys) m.Raw(k);
   };
@@ -69,10 +69,10 @@ void Seed003Defaults(VrTeleopConfig& c) {
   YamlMap root(y, &src, "");
   if (auto op = root.Map("operator")) {
     for (const char* k : {"device", "tracking_rate_hz", "right_controller", "left_controller", "clutch"}) op->Raw(k);
-    ReadTeleopParams(*op, &src, "operator.", c);
+    ReadTeleopParams(*op, c);
     op->Finish();
   }
-  ReadTeleopParams(root, &src, "", c);
+  ReadTeleopParams(root, c);
   if (auto r = root.Map("robot")) {
     for (const char* k : {"model", "pose_format", "command", "control_period_ms"}) r->Raw(k);
     r->Finish();
@@ -87,7 +87,7 @@ std::unique_ptr<Plugin> MakeVrTeleop(const PluginSpec& spec, TrialContext& ctx) 
   Seed003Defaults(c);
   c.period_s = ctx.scenario.robot_cycle_s;
   p.Number("period_s", c.period_s, 1e-4, 1);
-  ReadTeleopParams(p, &ctx.scenario.source, spec.key + ".", c);
+  ReadTeleopParams(p, c);
   p.Finish();
   if (!ctx.operator_device)
     throw ConfigError(ctx.scenario.file + ": " + spec.key + ": vr_teleop needs an operator (operator.model)");
@@ -202,8 +202,11 @@ void RegisterVrPickPlace(Registry& registry) {
   registry.AddPlugin("vr_teleop", MakeVrTeleop, origin);
   registry.AddPlugin("pick_place_monitor", MakePickPlaceMonitor, origin);
   registry.AddOperator("vr_operator", MakeVrOperator, origin);
-  registry.AddExperiment({"vr-pick-place", "seed 003: VR teleoperation of the UR5, pick and place tasks a, b, c", RunVrPickPlace},
-                         origin);
+  ExperimentInfo info;
+  info.name = "vr-pick-place";
+  info.summary = "seed 003: VR teleoperation of the UR5, pick and place tasks a, b, c";
+  info.run = RunVrPickPlace;
+  registry.AddExperiment(std::move(info), origin);
 }
 
 }  // namespace teletwin
