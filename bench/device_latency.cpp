@@ -1,5 +1,6 @@
 // Latency from a device sample arriving at the driver's descriptor to the frame being available
-// to a plugin (Read returns it), per device kind, as percentiles over kSamples samples: FASTRAK
+// to a plugin (Read returns it), and on to the robot command leaving the commander side (the
+// `*ToCommand` benchmarks, below), per device kind, as percentiles over kSamples samples: FASTRAK
 // binary records through a pty, Data Glove 5 reports through a pty, Ultra HID reports through a
 // pipe, evdev input_event records through a pipe, keyboard keys through a pty. The loop polls
 // Read as fast as it can (an unpaced loop). The baseline measured in the same run is the bare
@@ -15,7 +16,14 @@
 #include <thread>
 #include <vector>
 
+#include <atomic>
+#include <fstream>
+
+#include "core/random.h"
 #include "devices/drivers/evdev_joystick.h"
+#include "robots/linked_robot_port.h"
+#include "scenario/registry.h"
+#include "scenario/trial.h"
 #include "devices/drivers/fastrak.h"
 #include "devices/drivers/glove_5dt.h"
 #include "devices/drivers/keyboard.h"
@@ -250,6 +258,177 @@ void BM_Keyboard(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Keyboard)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// ---- to the robot command leaving
+//
+// A whole trial built from a scenario through the registry, as `teletwin run` builds it: the
+// device's driver, the scenario's commanding plugin, the robot port, the loop paced by the clock
+// at the robot cycle (a device driver implies --realtime), on this thread. A writer thread puts a
+// sample into the device's descriptor at a random phase of the robot cycle (after a quiet spell
+// of 3 cycles in which the plugin sent nothing) and `CommandProbe`, a plugin at the robot end's
+// stage (it runs right after the port's Write, every tick), stamps the first command that then
+// leaves through the commanders' port (LinkedRobotPort: the command goes onto the link there; a
+// real robot's driver writes it to its socket in the same Write). The figure is what a person's
+// hand waits for: the bytes' transit, the wait for the next robot cycle's operator Read, the
+// plugin, the port.
+
+constexpr int kCommandSamples = 300;
+
+class CommandProbe : public Plugin {
+ public:
+  explicit CommandProbe(const LinkedRobotPort* port) : port_(port) {}
+  std::string Name() const override { return "command_probe"; }
+  double PeriodS() const override { return 0; }
+  PluginStatus Update(TickContext&) override {
+    const size_t sent = port_->CommandsSent();
+    if (sent != last_) {
+      last_ = sent;
+      sends_.fetch_add(1);
+      const int64_t t0 = pending_ns_.exchange(0);
+      if (t0 != 0) {
+        const int64_t now = Clock::now().time_since_epoch().count();
+        latency_ns_.store(now - t0);
+      }
+    }
+    return stop_.load() ? PluginStatus::kStopped : PluginStatus::kContinue;
+  }
+  // the writer's side
+  void Arm(Clock::time_point written) { pending_ns_.store(written.time_since_epoch().count()); }
+  int64_t TakeLatencyNs() { return latency_ns_.exchange(-1); }
+  uint64_t Sends() const { return sends_.load(); }
+  void Stop() { stop_ = true; }
+
+ private:
+  const LinkedRobotPort* port_;
+  size_t last_ = 0;
+  std::atomic<int64_t> pending_ns_{0}, latency_ns_{-1};
+  std::atomic<uint64_t> sends_{0};
+  std::atomic<bool> stop_{false};
+};
+
+// runs `trial` paced on this thread while the writer measures; fills `out` with latencies [s] and
+// returns "" or why it could not measure
+template <typename WriteRest, typename WriteActive>
+std::string MeasureToCommand(Trial& trial, WriteRest rest, WriteActive active, std::vector<double>* out) {
+  auto* link = dynamic_cast<LinkedRobotPort*>(&trial.Port());
+  if (!link) return "the trial's port is not a LinkedRobotPort";
+  CommandProbe probe(link);
+  trial.Loop().Add(&probe, Stage::kRobotEnd);
+  const double cycle_s = trial.Config().robot_cycle_s;
+  std::string error;
+  std::thread writer([&] {
+    Rng rng(14, "device_latency");
+    const auto cycles = [&](double n) { return std::chrono::duration<double>(n * cycle_s); };
+    for (int i = 0; i < kCommandSamples && error.empty(); ++i) {
+      rest();
+      std::this_thread::sleep_for(cycles(3));
+      // quiet: nothing left during the last cycle (the plugin sends on a change, not every cycle)
+      const uint64_t before = probe.Sends();
+      std::this_thread::sleep_for(cycles(1));
+      if (probe.Sends() != before) {
+        error = "the plugin sends every cycle at rest: no single command follows a sample";
+        break;
+      }
+      std::this_thread::sleep_for(cycles(rng.Uniform(0, 1)));
+      probe.TakeLatencyNs();
+      const auto t0 = Clock::now();
+      probe.Arm(t0);
+      active();
+      int64_t ns = -1;
+      for (const auto limit = t0 + std::chrono::seconds(1); ns < 0 && Clock::now() < limit;) {
+        ns = probe.TakeLatencyNs();
+        if (ns < 0) std::this_thread::sleep_for(std::chrono::microseconds(50));
+      }
+      if (ns < 0) error = "no command left within 1 s of sample " + std::to_string(i);
+      else out->push_back(static_cast<double>(ns) * 1e-9);
+    }
+    probe.Stop();
+  });
+  while (trial.Loop().Step()) {
+  }
+  writer.join();
+  return error;
+}
+
+std::string WriteScenario(const test::TempDir& dir, const std::string& text) {
+  const std::string p = dir / "scenario.yaml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+// a FIFO answers no EVIOCGABS: the benchmark's evdev driver takes its ranges from FixedAbs
+void RegisterBenchEvdev() {
+  static const bool once = [] {
+    Registry::Instance().AddOperatorDriver("evdev_fifo", [](const OperatorDriverContext& oc) -> std::unique_ptr<OperatorDevice> {
+      YamlMap op = OperatorParams(oc.scenario);
+      EvdevConfig c;
+      op.String("device", c.device);
+      auto d = std::make_unique<EvdevJoystick>(c, std::make_unique<FixedAbs>(), &oc.events);
+      d->Start();
+      return d;
+    }, "bench/device_latency.cpp");
+    return true;
+  }();
+  (void)once;
+}
+
+void ReportCommand(benchmark::State& state, const std::vector<double>& v, double transit_p50, double cycle_s) {
+  const Percentiles p = Of(v);
+  Report(state, p, transit_p50);
+  state.counters["cycle_ms"] = cycle_s * 1e3;
+  state.counters["samples"] = static_cast<double>(v.size());
+}
+
+// evdev joystick (a pipe) -> cartesian_velocity -> UR5 (8 ms cycle): a full x deflection after rest
+void BM_EvdevToCommand(benchmark::State& state) {
+  RegisterBenchEvdev();
+  for (auto _ : state) {
+    test::TempDir dir;
+    const std::string fifo = dir / "event";
+    mkfifo(fifo.c_str(), 0600);
+    const int keep = ::open(fifo.c_str(), O_RDWR | O_NONBLOCK);  // the FIFO has a writer from the start
+    Trial trial(LoadScenario(WriteScenario(dir, "robot: ur5\nduration_s: 600\nexpect_termination: any\n"
+                                                 "initial_q_deg: [0, -90, 90, -90, -90, 0]\n"
+                                                 "operator: {driver: evdev_fifo, device: " + fifo + "}\n"
+                                                 "plugins:\n  - type: cartesian_velocity\n")));
+    const auto event = [&](int value) {
+      input_event e[2]{};
+      e[0].type = EV_ABS, e[0].code = ABS_X, e[0].value = value;
+      e[1].type = EV_SYN, e[1].code = SYN_REPORT;
+      test::WriteAll(keep, reinterpret_cast<const char*>(e), sizeof(e));
+    };
+    std::vector<double> v;
+    const std::string why = MeasureToCommand(trial, [&] { event(0); }, [&] { event(32767); }, &v);
+    ::close(keep);
+    if (!why.empty()) {
+      state.SkipWithError(why.c_str());
+      return;
+    }
+    ReportCommand(state, v, g_pipe_transit, trial.Config().robot_cycle_s);
+  }
+}
+BENCHMARK(BM_EvdevToCommand)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// keyboard (a pty) -> vms_jog (seed 000's keyboard jog, case 1-5) -> RV-2A (7.1 ms cycle): a jog
+// key toggled on after rest
+void BM_KeyboardToCommand(benchmark::State& state) {
+  for (auto _ : state) {
+    test::Pty pty;
+    Trial trial(LoadScenario(DataPath("scenarios/vms_1-5.yaml"),
+                             {"duration_s=600", "expect_termination=any", "operator.driver=keyboard",
+                              "operator.device=" + pty.SlavePath(), "operator.keys=toggle"}));
+    std::vector<double> v;
+    // toggle mode: 'd' holds X+ until the next 'd'; space releases everything
+    const std::string why = MeasureToCommand(trial, [&] { test::WriteAll(pty.Master(), " ", 1); },
+                                             [&] { test::WriteAll(pty.Master(), "d", 1); }, &v);
+    if (!why.empty()) {
+      state.SkipWithError(why.c_str());
+      return;
+    }
+    ReportCommand(state, v, g_pty_transit, trial.Config().robot_cycle_s);
+  }
+}
+BENCHMARK(BM_KeyboardToCommand)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -10,14 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace teletwin::render {
+#include "render/gl_context.h"
 
-// the OpenGL implementation behind a context (glGetString values)
-struct GlInfo {
-  std::string renderer;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-  std::string version;   // GL_VERSION
-  std::string vendor;    // GL_VENDOR
-};
+namespace teletwin::render {
 
 // creates the raw OSMesa context; replaceable to inject failures in tests
 using OsmesaCreateFn = std::function<OSMesaContext()>;
@@ -26,20 +21,20 @@ using OsmesaCreateFn = std::function<OSMesaContext()>;
 OSMesaContext CreateDefaultOsmesaContext();
 
 // an OSMesa context with its own RGBA window buffer of width x height pixels
-class OsmesaContext {
+class OsmesaContext : public GlContext {
  public:
   // creates the context and makes it current in the calling thread; throws RenderError naming the
   // step and the size when creation or MakeCurrent fails, or when the size exceeds the GL limits
   OsmesaContext(int width, int height, const OsmesaCreateFn& create = {});
-  ~OsmesaContext();
+  ~OsmesaContext() override;
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
   // makes this context current in the calling thread (required before any mjr_* call)
-  void MakeCurrent();
+  void MakeCurrent() override;
 
   // renderer / version / vendor strings recorded at creation
-  const GlInfo& info() const { return info_; }
+  const GlInfo& info() const override { return info_; }
   int width() const { return width_; }    // pixels
   int height() const { return height_; }  // pixels
 

@@ -28,7 +28,14 @@ Renderer::Renderer(const mjModel* m, const RenderOptions& options) : m_(m), opti
     throw RenderError("Renderer: max_geom " + std::to_string(options.max_geom) +
                       " is below the model's ngeom " + std::to_string(m->ngeom));
   }
-  context_ = std::make_unique<OsmesaContext>(options.width, options.height, options.create_context);
+  if (options.make_context) {
+    context_ = options.make_context(options.width, options.height);
+    if (!context_) throw RenderError("Renderer: the GL context factory returned no context");
+    context_->MakeCurrent();
+  } else {
+    context_ = std::make_unique<OsmesaContext>(options.width, options.height, options.create_context);
+  }
+  const bool window = context_->HasWindow();
 
   mjv_defaultScene(&scn_);
   mjv_defaultOption(&opt_);
@@ -54,9 +61,19 @@ Renderer::Renderer(const mjModel* m, const RenderOptions& options) : m_(m), opti
       throw;
     }
   }
-  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
-  if (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth != options.width ||
-      con_.offHeight != options.height) {
+  if (window) {
+    // the window's default framebuffer; the off-screen one stays sized for stills of the same size
+    mjr_setBuffer(mjFB_WINDOW, &con_);
+    if (!con_.windowAvailable || con_.currentBuffer != mjFB_WINDOW) {
+      mjr_freeContext(&con_);
+      mjv_freeScene(&scn_);
+      throw RenderError("Renderer: the window's GL context has no window framebuffer MuJoCo can draw into");
+    }
+  } else {
+    mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  }
+  if (!window && (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth != options.width ||
+                  con_.offHeight != options.height)) {
     const std::string got = std::to_string(con_.offWidth) + "x" + std::to_string(con_.offHeight);
     mjr_freeContext(&con_);
     mjv_freeScene(&scn_);
@@ -67,7 +84,6 @@ Renderer::Renderer(const mjModel* m, const RenderOptions& options) : m_(m), opti
   scn_.flags[mjRND_REFLECTION] = options.reflections;
   scn_.flags[mjRND_SKYBOX] = options.skybox;
   ghost_data_ = MakeData(m);
-  flip_.resize(static_cast<size_t>(options.width) * options.height * 3);
 }
 
 Renderer::~Renderer() {
@@ -177,13 +193,12 @@ int Renderer::AddGhosts(const OverlayList& overlays) {
   return dropped;
 }
 
-int Renderer::Render(const mjData& d, const CameraSpec& camera, const OverlayList& overlays, Image* out) {
+int Renderer::Draw(const mjData& d, const CameraSpec& camera, const OverlayList& overlays, const mjrRect& viewport) {
   context_->MakeCurrent();
   BuildScene(d, camera);
   int dropped = AddGhosts(overlays);
   dropped += AddOverlayGeoms(overlays, &scn_);
 
-  const mjrRect viewport = {0, 0, options_.width, options_.height};
   mjr_render(viewport, &scn_, &con_);
   // texts of one corner are stacked as lines of one block, in the order they were added
   for (const auto corner : {OverlayText::Corner::kTopLeft, OverlayText::Corner::kTopRight, OverlayText::Corner::kBottomLeft,
@@ -203,13 +218,25 @@ int Renderer::Render(const mjData& d, const CameraSpec& camera, const OverlayLis
     const bool two_columns = text2_.find_first_not_of('\n') != std::string::npos;
     mjr_overlay(mjFONT_NORMAL, CornerToGridPos(corner), viewport, text_.c_str(), two_columns ? text2_.c_str() : nullptr, &con_);
   }
+  return dropped;
+}
+
+void Renderer::ReadPixels(const mjrRect& viewport, Image* out) {
+  context_->MakeCurrent();
   // mjr_readPixels gives rows bottom-up: read into scratch, copy rows flipped (no depth readback)
+  const size_t row = static_cast<size_t>(viewport.width) * 3;
+  flip_.resize(row * viewport.height);
   mjr_readPixels(flip_.data(), nullptr, viewport, &con_);
-  out->Resize(options_.width, options_.height);
-  const size_t row = static_cast<size_t>(options_.width) * 3;
-  for (int y = 0; y < options_.height; ++y) {
-    std::memcpy(out->rgb.data() + row * y, flip_.data() + row * (options_.height - 1 - y), row);
+  out->Resize(viewport.width, viewport.height);
+  for (int y = 0; y < viewport.height; ++y) {
+    std::memcpy(out->rgb.data() + row * y, flip_.data() + row * (viewport.height - 1 - y), row);
   }
+}
+
+int Renderer::Render(const mjData& d, const CameraSpec& camera, const OverlayList& overlays, Image* out) {
+  const mjrRect viewport = {0, 0, options_.width, options_.height};
+  const int dropped = Draw(d, camera, overlays, viewport);
+  ReadPixels(viewport, out);
   return dropped;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Off-screen renderer of one MuJoCo model: owns the OSMesa context, mjvScene, mjvOption and
-// mjrContext, and turns an mjData + camera + overlays into an RGB image with top-down rows.
+// Renderer of one MuJoCo model: owns the GL context (OSMesa off-screen by default, or a window's
+// context through RenderOptions::make_context), mjvScene, mjvOption and mjrContext, and turns an
+// mjData + camera + overlays into an RGB image with top-down rows, or draws them into a window.
 
 #include <memory>
 #include <span>
@@ -27,6 +28,9 @@ struct RenderOptions {
   int shadow_size = -1;      // shadow map size, pixels; -1: the model's vis.quality.shadowsize
   int max_geom = 4000;       // mjvScene capacity: model geoms + ghosts + overlay primitives
   OsmesaCreateFn create_context;  // empty: CreateDefaultOsmesaContext()
+  // another GL context (a window's, the live view); empty: an OsmesaContext of width x height
+  // made with create_context. A context with a window is drawn into (mjFB_WINDOW).
+  GlContextFactory make_context;
 };
 
 // renders frames of one model (the model must outlive the renderer); not thread-safe, and every
@@ -43,6 +47,12 @@ class Renderer {
   // top-down); returns the number of overlay geoms that did not fit into max_geom (0: all drawn).
   // d is only read (mjv_updateScene uses its stack as scratch and restores it).
   int Render(const mjData& d, const CameraSpec& camera, const OverlayList& overlays, Image* out);
+  // draws d seen from camera with overlays into the viewport of the current buffer (the
+  // off-screen buffer, or the window's back buffer for a context with a window), texts included;
+  // returns the overlay geoms dropped. Render() is Draw() over the whole image + ReadPixels().
+  int Draw(const mjData& d, const CameraSpec& camera, const OverlayList& overlays, const mjrRect& viewport);
+  // reads the viewport of the current buffer back into *out (rows top-down, RGB8)
+  void ReadPixels(const mjrRect& viewport, Image* out);
   // convenience: renders without overlays into a new image
   Image Render(const mjData& d, const CameraSpec& camera);
 
@@ -51,6 +61,7 @@ class Renderer {
                                 const OverlayList& overlays);
 
   // the GL implementation in use (recorded in result files)
+  GlContext& context() { return *context_; }
   const GlInfo& gl_info() const { return context_->info(); }
   int width() const { return options_.width; }    // pixels
   int height() const { return options_.height; }  // pixels
@@ -66,7 +77,7 @@ class Renderer {
 
   const mjModel* m_;
   RenderOptions options_;
-  std::unique_ptr<OsmesaContext> context_;
+  std::unique_ptr<GlContext> context_;
   mjvScene scn_;
   mjvOption opt_;
   mjvPerturb pert_;

@@ -64,6 +64,22 @@ teletwin_layer(plugins plugins teletwin::twin teletwin::devices)
 # scenario: YAML -> composed trial, the registry, result files, video capture, experiment tables
 # (teletwin::render is defined in render/, after this folder, and resolved when CMake generates)
 teletwin_layer(scenario scenario teletwin::plugins teletwin::render yaml-cpp nlohmann_json::nlohmann_json)
+# view: the live view (`teletwin run --view`), a GLFW window drawn by the render layer's Renderer.
+# Its own layer, so the other layers and a build without it (-DTELETWIN_VIEW=OFF, or no GLFW)
+# never link GLFW; Debian's libglfw3-dev (by path, like OpenXR: the installed package needs no
+# glfw3 config). Without it `teletwin run --view` is refused, naming the reason.
+option(TELETWIN_VIEW "build the live view (GLFW)" ON)
+if(TELETWIN_VIEW)
+  find_library(TELETWIN_GLFW_LIBRARY glfw)
+  find_path(TELETWIN_GLFW_INCLUDE GLFW/glfw3.h)
+  if(TELETWIN_GLFW_LIBRARY AND TELETWIN_GLFW_INCLUDE)
+    teletwin_layer(view view teletwin::scenario ${TELETWIN_GLFW_LIBRARY} Threads::Threads)
+    target_compile_definitions(teletwin_view PUBLIC TELETWIN_HAVE_VIEW=1)
+    message(STATUS "teletwin: live view with ${TELETWIN_GLFW_LIBRARY}")
+  else()
+    message(STATUS "teletwin: GLFW not found: the live view (teletwin run --view) is not built (apt-get install libglfw3-dev)")
+  endif()
+endif()
 # seeds: one module per seed (src/seeds/<name>/)
 add_subdirectory(seeds)
 # modules: the registry with every module registered (teletwin::modules links them all)

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <map>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -11,6 +13,9 @@
 #include "command.h"
 #include "core/atomic_file.h"
 #include "scenario/trial.h"
+#ifdef TELETWIN_HAVE_VIEW
+#include "view/live_view.h"
+#endif
 
 namespace teletwin::app {
 namespace {
@@ -36,14 +41,41 @@ std::set<std::string> Union(std::set<std::string> a, const std::set<std::string>
   return a;
 }
 
+// --view, --view-size, --view-screenshot: the live view's options (nullopt without --view)
+struct ViewArgs {
+  int width = 1280, height = 720;
+  std::string screenshot;
+};
+std::optional<ViewArgs> TakeViewArgs(const Args& a) {
+  if (!a.Flag("--view")) {
+    for (const char* o : {"--view-size", "--view-screenshot"})
+      if (a.Value(o)) throw UsageError(std::string(o) + " needs --view");
+    return std::nullopt;
+  }
+  ViewArgs v;
+  if (auto size = a.Value("--view-size")) ParseSize("--view-size", *size, &v.width, &v.height);
+  if (auto shot = a.Value("--view-screenshot")) {
+    CheckExtension("--view-screenshot", *shot, ".png");
+    v.screenshot = *shot;
+  }
+#ifndef TELETWIN_HAVE_VIEW
+  throw UsageError("--view: this teletwin was built without the live view (GLFW was not found when CMake configured it, "
+                   "or -DTELETWIN_VIEW=OFF); install libglfw3-dev and configure again");
+#endif
+  return v;
+}
+
 int RunRun(const std::vector<std::string>& args) {
   std::vector<std::string> argv = args;
   const std::vector<StillRequest> stills = TakeFrames(argv);
-  Args a(argv, Union({"--out", "--seed", "--replay-robot"}, VideoValueOptions()), {"--realtime"}, {"--set", "--camera"});
+  Args a(argv, Union({"--out", "--seed", "--replay-robot", "--view-size", "--view-screenshot"}, VideoValueOptions()),
+         {"--realtime", "--view"}, {"--set", "--camera"});
   if (a.Positional().size() != 1) throw UsageError("expected one SCENARIO file");
+  const std::optional<ViewArgs> view = TakeViewArgs(a);
   const std::string file = a.Positional()[0];
   ScenarioConfig config = LoadScenario(UserPath(file), Overrides(a));
-  config.realtime = a.Flag("--realtime");
+  // a person watches the live view: the loop runs paced by the clock
+  config.realtime = a.Flag("--realtime") || view.has_value();
   if (auto log = a.Value("--replay-robot")) {
     if (config.robot_driver == "twin")
       throw UsageError("--replay-robot " + *log + ": the scenario's robot.driver is 'twin'; a recording replays a real "
@@ -58,20 +90,40 @@ int RunRun(const std::vector<std::string>& args) {
     if (st.time_s > config.duration_s)
       throw UsageError("--frame " + std::to_string(st.time_s) + " " + st.path + ": the trial lasts " +
                        std::to_string(config.duration_s) + " s (duration_s)");
-  Trial trial(config);
-  if (!video.empty() || !stills.empty()) trial.EnableVideo(video, stills);
   // the results folder takes files, before the trial runs
   try {
     CheckOutputFolder(out);
   } catch (const std::runtime_error& e) {
     throw UsageError(std::string("--out: ") + e.what());
   }
-  trial.ReportProgress(true);
-  TrialResult r = trial.Run();
-  if (r.pacing) std::fprintf(stderr, "teletwin: %s\n", r.pacing->Summary().c_str());
-  const std::string path = WriteOutputs(trial, r, out);
-  PrintSummary(r, path);
-  return r.success ? 0 : 1;
+  // builds and runs the trial and writes its files; with the live view in a worker thread
+  bool success = false;
+  const auto run_trial = [&](Plugin* observer, const std::function<void(Trial&)>& attach) {
+    Trial trial(config);
+    if (!video.empty() || !stills.empty()) trial.EnableVideo(video, stills);
+    if (attach) attach(trial);
+    if (observer) trial.AddObserver(observer);
+    trial.ReportProgress(true);
+    TrialResult r = trial.Run();
+    if (r.pacing) std::fprintf(stderr, "teletwin: %s\n", r.pacing->Summary().c_str());
+    const std::string path = WriteOutputs(trial, r, out);
+    PrintSummary(r, path);
+    success = r.success;
+  };
+  if (!view) {
+    run_trial(nullptr, {});
+    return success ? 0 : 1;
+  }
+#ifdef TELETWIN_HAVE_VIEW
+  view::ViewOptions vo;
+  vo.width = view->width;
+  vo.height = view->height;
+  vo.screenshot_path = view->screenshot;
+  view::LiveView live(vo);  // opens the window: no display is an error before anything runs
+  live.Run([&] { run_trial(&live.Feed(), [&](Trial& t) { live.Feed().Attach(t); }); });
+  std::fprintf(stderr, "teletwin: %s\n", live.Stats().Summary().c_str());
+#endif
+  return success ? 0 : 1;
 }
 
 int RunSuite(const std::vector<std::string>& argv) {
@@ -124,7 +176,8 @@ int RunSuite(const std::vector<std::string>& argv) {
 const CommandRegistrar kRun({"run", "run one scenario headless; writes DIR/result.json and DIR/trajectory.csv",
                              "teletwin run SCENARIO [--out DIR] [--seed N] [--set key=value ...] [--video FILE.mp4] [--camera NAME ...]\n"
                              "             [--size WxH] [--fps N] [--quality fast|full] [--frame T FILE.png ...]\n"
-                             "             [--realtime] [--replay-robot robot_packets.log]",
+                             "             [--realtime] [--replay-robot robot_packets.log]\n"
+                             "             [--view [--view-size WxH] [--view-screenshot FILE.png]]   (a live window; implies --realtime)",
                              RunRun});
 const CommandRegistrar kSuite({"suite", "run every scenario marked `default: true`; results in DIR (results/suite)",
                                "teletwin suite [--out DIR] [--seed N] [--set key=value ...]", RunSuite});

@@ -54,27 +54,30 @@ inline std::string VideoPath(const Args& a) {
 // the value options and repeated options the rendering flags add
 inline std::set<std::string> VideoValueOptions() { return {"--video", "--size", "--fps", "--quality"}; }
 
+// "WxH" of an option (--size, --view-size): even whole numbers in 16..kMaxVideoSidePx, no sign, no
+// overflow (4294967936 is not 640); throws UsageError naming the option and the text
+inline void ParseSize(const std::string& option, const std::string& text, int* width, int* height) {
+  int w = 0, h = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  auto [p, ec] = std::from_chars(b, e, w);
+  bool ok = ec == std::errc() && p != b && p < e && (*p == 'x' || *p == 'X');
+  if (ok) {
+    const char* q = p + 1;
+    auto [p2, ec2] = std::from_chars(q, e, h);
+    ok = ec2 == std::errc() && p2 == e && p2 != q;
+  }
+  if (!ok || w < 16 || h < 16 || w > render::kMaxVideoSidePx || h > render::kMaxVideoSidePx || w % 2 || h % 2)
+    throw UsageError(option + " needs WxH with even whole numbers in 16.." + std::to_string(render::kMaxVideoSidePx) +
+                     ", e.g. 1280x720; got '" + text + "'");
+  *width = w;
+  *height = h;
+}
+
 // applies --camera/--size/--fps/--quality to settings
 inline void ApplyVideoArgs(const Args& a, VideoSettings& s) {
   if (auto cams = a.All("--camera"); !cams.empty()) s.cameras = cams;
-  if (auto size = a.Value("--size")) {
-    // whole decimal numbers only: no sign, no overflow (4294967936 is not 640)
-    int w = 0, h = 0;
-    const char* b = size->data();
-    const char* e = b + size->size();
-    auto [p, ec] = std::from_chars(b, e, w);
-    bool ok = ec == std::errc() && p != b && p < e && (*p == 'x' || *p == 'X');
-    if (ok) {
-      const char* q = p + 1;
-      auto [p2, ec2] = std::from_chars(q, e, h);
-      ok = ec2 == std::errc() && p2 == e && p2 != q;
-    }
-    if (!ok || w < 16 || h < 16 || w > render::kMaxVideoSidePx || h > render::kMaxVideoSidePx || w % 2 || h % 2)
-      throw UsageError("--size needs WxH with even whole numbers in 16.." + std::to_string(render::kMaxVideoSidePx) +
-                       ", e.g. 1280x720; got '" + *size + "'");
-    s.width = w;
-    s.height = h;
-  }
+  if (auto size = a.Value("--size")) ParseSize("--size", *size, &s.width, &s.height);
   if (auto fps = a.Int("--fps")) {
     if (*fps < 1 || *fps > 240) throw UsageError("--fps must be in 1..240, got " + std::to_string(*fps));
     s.fps = static_cast<int>(*fps);

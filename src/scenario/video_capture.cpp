@@ -67,11 +67,13 @@ FrameRenderer::FrameRenderer(const mjModel* m, VideoSettings settings, std::stri
 
 FrameRenderer::~FrameRenderer() = default;
 
-render::RenderOptions FrameRenderer::Options() const {
+render::RenderOptions FrameRenderer::Options() const { return RenderOptionsFor(settings_); }
+
+render::RenderOptions RenderOptionsFor(const VideoSettings& settings) {
   render::RenderOptions o;
-  o.width = settings_.width;
-  o.height = settings_.height;
-  if (settings_.quality == "fast") {
+  o.width = settings.width;
+  o.height = settings.height;
+  if (settings.quality == "fast") {
     // software GL spends nearly all its time on MSAA and 4096 px shadow maps (docs/RENDERING.md)
     o.multisamples = 0;
     o.shadow_size = 1024;
@@ -88,6 +90,10 @@ bool FrameRenderer::Due(double t_s) const {
 }
 
 CameraSpec FrameRenderer::Resolve(const std::string& c, const std::optional<CameraSpec>& viewpoint) const {
+  return ResolveCamera(c, viewpoint);
+}
+
+CameraSpec ResolveCamera(const std::string& c, const std::optional<CameraSpec>& viewpoint) {
   if (c == "default") return CameraSpec::ModelDefault();
   if (c == "operator") return viewpoint ? *viewpoint : CameraSpec::ModelDefault();
   if (c.rfind("track:", 0) == 0) return CameraSpec::Tracking(c.substr(6), 1.5, 135 * kDegToRad, -25 * kDegToRad);
@@ -168,18 +174,7 @@ VideoCapture::VideoCapture(const mjModel* m, VideoSettings settings, std::string
 
 void VideoCapture::CaptureIfDue(const mjData* d) {
   if (!error_.empty() || !frames_.Due(d->time)) return;
-  overlays_.Clear();
-  for (const auto* s : sources_) s->AddOverlays(overlays_);
-  overlays_.texts.push_back({render::OverlayText::Corner::kTopRight, scenario_name_, {}});
-  // safety warnings: the latest stop or refusal the robot end recorded
-  if (events_) {
-    for (auto it = events_->Events().rbegin(); it != events_->Events().rend(); ++it) {
-      if (it->kind == "safety_stop" || it->kind == "command_refused" || it->kind == "speed_limit_exceeded") {
-        overlays_.texts.push_back({render::OverlayText::Corner::kBottomRight, "WARNING " + it->kind, it->detail});
-        break;
-      }
-    }
-  }
+  CollectFrameOverlays(sources_, scenario_name_, events_, &overlays_);
   const std::optional<CameraSpec> view = viewpoint_ ? viewpoint_->OperatorViewpoint() : std::nullopt;
   // the trajectory log holds this frame's exact state, so `teletwin render` can redraw it
   if (recorder_) recorder_->SampleNow(d);
@@ -206,6 +201,22 @@ void VideoCapture::End(TickContext& ctx) {
 }
 
 std::string VideoCapture::OverlayLog() const { return log_; }
+
+void CollectFrameOverlays(const std::vector<const OverlaySource*>& sources, const std::string& scenario_name,
+                          const EventLog* events, render::OverlayList* out) {
+  out->Clear();
+  for (const auto* s : sources) s->AddOverlays(*out);
+  out->texts.push_back({render::OverlayText::Corner::kTopRight, scenario_name, {}});
+  // safety warnings: the latest stop or refusal the robot end recorded
+  if (events) {
+    for (auto it = events->Events().rbegin(); it != events->Events().rend(); ++it) {
+      if (it->kind == "safety_stop" || it->kind == "command_refused" || it->kind == "speed_limit_exceeded") {
+        out->texts.push_back({render::OverlayText::Corner::kBottomRight, "WARNING " + it->kind, it->detail});
+        break;
+      }
+    }
+  }
+}
 
 std::vector<const OverlaySource*> OverlaySources(const std::vector<Plugin*>& plugins) {
   std::vector<const OverlaySource*> out;

@@ -98,6 +98,18 @@ class VideoCapture : public Plugin {
   std::string error_;
 };
 
+// what a frame of a trial shows beside the scene, the same in a video and in the live view
+// (src/view/): the plugins' overlays, the scenario's name (top right) and the latest safety stop
+// or refused command the robot end recorded (bottom right); *out is cleared first
+void CollectFrameOverlays(const std::vector<const OverlaySource*>& sources, const std::string& scenario_name,
+                          const EventLog* events, render::OverlayList* out);
+// the renderer options of a trial's video settings (size; `quality: fast` turns MSAA off and
+// shadow maps to 1024 px)
+render::RenderOptions RenderOptionsFor(const VideoSettings& settings);
+// a camera name of `video.cameras` (default, operator, track:BODY, a model camera) as a camera;
+// "operator" without a viewpoint is the model's default view
+render::CameraSpec ResolveCamera(const std::string& camera, const std::optional<render::CameraSpec>& viewpoint);
+
 // the operator viewpoint sources and overlay sources among a trial's plugins
 std::vector<const OverlaySource*> OverlaySources(const std::vector<Plugin*>& plugins);
 const ViewpointSource* FirstViewpointSource(const std::vector<Plugin*>& plugins);

@@ -90,7 +90,10 @@ bool MultiRateLoop::Finish(PluginStatus status, Plugin* p) {
   if (status == PluginStatus::kContinue) return false;
   ended_ = true;
   EndAll();
-  const char* kind = status == PluginStatus::kDone ? "done" : status == PluginStatus::kFailed ? "failed" : "safety_stop";
+  const char* kind = status == PluginStatus::kDone     ? "done"
+                     : status == PluginStatus::kFailed ? "failed"
+                     : status == PluginStatus::kStopped ? "stopped"
+                                                        : "safety_stop";
   outcome_.reason = std::string(kind) + ":" + p->Name();
   outcome_.detail = p->StatusReason();
   outcome_.time_s = d_->time;

@@ -22,7 +22,8 @@ namespace teletwin {
 
 // how a loop run ended
 struct LoopOutcome {
-  // "duration", "done:<plugin>", "failed:<plugin>", "safety_stop:<plugin>", "fault:<port>", "unstable"
+  // "duration", "done:<plugin>", "failed:<plugin>", "safety_stop:<plugin>", "stopped:<plugin>",
+  // "fault:<port>", "unstable"
   std::string reason;
   std::string detail;  // the plugin's StatusReason or MuJoCo's warning
   double time_s = 0;

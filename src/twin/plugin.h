@@ -23,8 +23,9 @@ struct TickContext {
   EventLog* events = nullptr;
 };
 
-// result of a plugin update; anything but kContinue ends the trial with that reason
-enum class PluginStatus { kContinue, kDone, kFailed, kSafetyStop };
+// result of a plugin update; anything but kContinue ends the trial with that reason. kStopped: a
+// person ended the trial before its end (Esc in the live view), reason "stopped:<plugin>"
+enum class PluginStatus { kContinue, kDone, kFailed, kSafetyStop, kStopped };
 
 class Plugin {
  public:
