@@ -270,7 +270,9 @@ BENCHMARK(BM_Keyboard)->Iterations(1)->Unit(benchmark::kMillisecond);
 // leaves through the commanders' port (LinkedRobotPort: the command goes onto the link there; a
 // real robot's driver writes it to its socket in the same Write). The figure is what a person's
 // hand waits for: the bytes' transit, the wait for the next robot cycle's operator Read, the
-// plugin, the port.
+// plugin, the port. A command counts when it differs from the one before (another kind, another
+// joint target): a plugin that streams its hold position every cycle (vms_jog) is measured at
+// the first target the sample moved.
 
 constexpr int kCommandSamples = 300;
 
@@ -283,6 +285,9 @@ class CommandProbe : public Plugin {
     const size_t sent = port_->CommandsSent();
     if (sent != last_) {
       last_ = sent;
+      const bool changed = Changed(port_->LastSent());
+      prev_ = port_->LastSent();
+      if (!changed) return stop_.load() ? PluginStatus::kStopped : PluginStatus::kContinue;
       sends_.fetch_add(1);
       const int64_t t0 = pending_ns_.exchange(0);
       if (t0 != 0) {
@@ -299,7 +304,15 @@ class CommandProbe : public Plugin {
   void Stop() { stop_ = true; }
 
  private:
+  bool Changed(const RobotCommand& c) const {
+    const RobotCommand& p = prev_.Get();
+    if (c.index() != p.index()) return true;
+    if (const auto* j = std::get_if<JointServo>(&c)) return (j->q_rad - std::get<JointServo>(p).q_rad).cwiseAbs().maxCoeff() > 1e-12;
+    if (const auto* j = std::get_if<JointMove>(&c)) return (j->q_rad - std::get<JointMove>(p).q_rad).cwiseAbs().maxCoeff() > 1e-12;
+    return false;
+  }
   const LinkedRobotPort* port_;
+  RobotCommandSlot prev_;
   size_t last_ = 0;
   std::atomic<int64_t> pending_ns_{0}, latency_ns_{-1};
   std::atomic<uint64_t> sends_{0};
@@ -326,14 +339,14 @@ std::string MeasureToCommand(Trial& trial, WriteRest rest, WriteActive active, s
       const uint64_t before = probe.Sends();
       std::this_thread::sleep_for(cycles(1));
       if (probe.Sends() != before) {
-        error = "the plugin sends every cycle at rest: no single command follows a sample";
+        error = "the plugin's commands change every cycle at rest: no single command follows a sample";
         break;
       }
       std::this_thread::sleep_for(cycles(rng.Uniform(0, 1)));
       probe.TakeLatencyNs();
       const auto t0 = Clock::now();
       probe.Arm(t0);
-      active();
+      active(i);  // alternating directions, so the arm stays where it is on average
       int64_t ns = -1;
       for (const auto limit = t0 + std::chrono::seconds(1); ns < 0 && Clock::now() < limit;) {
         ns = probe.TakeLatencyNs();
@@ -398,7 +411,7 @@ void BM_EvdevToCommand(benchmark::State& state) {
       test::WriteAll(keep, reinterpret_cast<const char*>(e), sizeof(e));
     };
     std::vector<double> v;
-    const std::string why = MeasureToCommand(trial, [&] { event(0); }, [&] { event(32767); }, &v);
+    const std::string why = MeasureToCommand(trial, [&] { event(0); }, [&](int i) { event(i % 2 ? -32768 : 32767); }, &v);
     ::close(keep);
     if (!why.empty()) {
       state.SkipWithError(why.c_str());
@@ -418,9 +431,9 @@ void BM_KeyboardToCommand(benchmark::State& state) {
                              {"duration_s=600", "expect_termination=any", "operator.driver=keyboard",
                               "operator.device=" + pty.SlavePath(), "operator.keys=toggle"}));
     std::vector<double> v;
-    // toggle mode: 'd' holds X+ until the next 'd'; space releases everything
+    // toggle mode: 'd' holds X+ ('a' X-) until the next press; space releases everything
     const std::string why = MeasureToCommand(trial, [&] { test::WriteAll(pty.Master(), " ", 1); },
-                                             [&] { test::WriteAll(pty.Master(), "d", 1); }, &v);
+                                             [&](int i) { test::WriteAll(pty.Master(), i % 2 ? "a" : "d", 1); }, &v);
     if (!why.empty()) {
       state.SkipWithError(why.c_str());
       return;

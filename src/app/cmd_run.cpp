@@ -90,6 +90,17 @@ int RunRun(const std::vector<std::string>& args) {
     if (st.time_s > config.duration_s)
       throw UsageError("--frame " + std::to_string(st.time_s) + " " + st.path + ": the trial lasts " +
                        std::to_string(config.duration_s) + " s (duration_s)");
+#ifdef TELETWIN_HAVE_VIEW
+  // the window opens first: without a display nothing is written
+  std::optional<view::LiveView> live;
+  if (view) {
+    view::ViewOptions vo;
+    vo.width = view->width;
+    vo.height = view->height;
+    vo.screenshot_path = view->screenshot;
+    live.emplace(vo);
+  }
+#endif
   // the results folder takes files, before the trial runs
   try {
     CheckOutputFolder(out);
@@ -115,13 +126,8 @@ int RunRun(const std::vector<std::string>& args) {
     return success ? 0 : 1;
   }
 #ifdef TELETWIN_HAVE_VIEW
-  view::ViewOptions vo;
-  vo.width = view->width;
-  vo.height = view->height;
-  vo.screenshot_path = view->screenshot;
-  view::LiveView live(vo);  // opens the window: no display is an error before anything runs
-  live.Run([&] { run_trial(&live.Feed(), [&](Trial& t) { live.Feed().Attach(t); }); });
-  std::fprintf(stderr, "teletwin: %s\n", live.Stats().Summary().c_str());
+  live->Run([&] { run_trial(&live->Feed(), [&](Trial& t) { live->Feed().Attach(t); }); });
+  std::fprintf(stderr, "teletwin: %s\n", live->Stats().Summary().c_str());
 #endif
   return success ? 0 : 1;
 }

@@ -33,6 +33,8 @@ class LinkedRobotPort : public RobotPort, public RobotProcess {
   PortStatus Advance(double now_s) override;
 
   size_t CommandsLost() const { return commands_.Lost(); }
+  // the last command put onto the link (Hold before the first)
+  const RobotCommand& LastSent() const { return outgoing_.Get(); }
   size_t CommandsSent() const { return commands_.Sent(); }
 
  private:

@@ -162,7 +162,7 @@ TEST(LiveView, WithoutADisplayItIsAClearErrorNamingDisplay) {
   const std::string log = ReadText(dir / "log.txt");
   EXPECT_NE(log.find("DISPLAY is not set"), std::string::npos) << log;
   EXPECT_NE(log.find("xvfb-run"), std::string::npos) << log;
-  EXPECT_FALSE(fs::exists(dir / "out" / "result.json"));  // nothing ran
+  EXPECT_FALSE(fs::exists(dir / "out"));  // nothing ran, nothing was written
 }
 
 TEST(LiveView, ABadDisplayIsAClearErrorNamingIt) {
