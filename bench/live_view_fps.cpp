@@ -50,18 +50,6 @@ RenderOptions ViewSettings() {
   return o;
 }
 
-// the window's context lent to a Renderer
-class Borrowed : public teletwin::render::GlContext {
- public:
-  explicit Borrowed(teletwin::view::GlfwWindow& w) : w_(w) {}
-  void MakeCurrent() override { w_.MakeCurrent(); }
-  const teletwin::render::GlInfo& info() const override { return w_.info(); }
-  bool HasWindow() const override { return true; }
-
- private:
-  teletwin::view::GlfwWindow& w_;
-};
-
 // seconds for n frames (3 warm-up frames first), physics stepped 16 ms between frames
 template <typename Frame>
 double TimeFrames(const mjModel* m, mjData* d, int n, Frame frame) {
@@ -111,7 +99,7 @@ void BM_Window(benchmark::State& state) {
     return;
   }
   RenderOptions o = ViewSettings();
-  o.make_context = [&](int, int) { return std::make_unique<Borrowed>(window); };
+  o.make_context = teletwin::view::LendContext(window);
   Renderer r(m.get(), o);
   g_gl_window = r.gl_info().renderer;
   const int n = Env("TELETWIN_BENCH_FRAMES", 120, 8);

@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 
 #include <cstdlib>
+#include <memory>
 #include <mutex>
 
 namespace teletwin::view {
@@ -37,7 +38,23 @@ std::string GlString(unsigned name) {
   return s ? reinterpret_cast<const char*>(s) : "(unknown)";
 }
 
+// the window's context lent to a Renderer
+class BorrowedWindow : public render::GlContext {
+ public:
+  explicit BorrowedWindow(GlfwWindow& w) : w_(w) {}
+  void MakeCurrent() override { w_.MakeCurrent(); }
+  const render::GlInfo& info() const override { return w_.info(); }
+  bool HasWindow() const override { return true; }
+
+ private:
+  GlfwWindow& w_;
+};
+
 }  // namespace
+
+render::GlContextFactory LendContext(GlfwWindow& window) {
+  return [&window](int, int) { return std::make_unique<BorrowedWindow>(window); };
+}
 
 std::string NoDisplayReason() {
   const char* display = std::getenv("DISPLAY");

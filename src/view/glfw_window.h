@@ -54,6 +54,10 @@ class GlfwWindow : public render::GlContext {
   render::GlInfo info_;
 };
 
+// a Renderer's context factory that lends it this window's context (the window outlives the
+// Renderer): RenderOptions::make_context = LendContext(window)
+render::GlContextFactory LendContext(GlfwWindow& window);
+
 // why the live view cannot open a window here ("" when DISPLAY is set); for early checks
 std::string NoDisplayReason();
 

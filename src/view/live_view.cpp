@@ -18,18 +18,6 @@ using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// the window's context lent to the Renderer (the window outlives it)
-class BorrowedWindow : public render::GlContext {
- public:
-  explicit BorrowedWindow(GlfwWindow& w) : w_(w) {}
-  void MakeCurrent() override { w_.MakeCurrent(); }
-  const render::GlInfo& info() const override { return w_.info(); }
-  bool HasWindow() const override { return true; }
-
- private:
-  GlfwWindow& w_;
-};
-
 // mouse and keys, as MuJoCo's `simulate` maps them: left drag rotates (shift: about the vertical),
 // right drag moves (shift: horizontally), middle drag and the wheel zoom; ] and [ cycle the
 // cameras; Esc ends the trial
@@ -279,7 +267,7 @@ void LiveView::DrawLoop(const std::atomic<bool>& done) {
   ro.height = options_.height;
   ro.multisamples = 0;     // the window's own framebuffer draws (see WindowOptions::samples)
   ro.shadow_size = 1024;   // as a video's `quality: fast` (docs/RENDERING.md)
-  ro.make_context = [this](int, int) { return std::make_unique<BorrowedWindow>(*window_); };
+  ro.make_context = LendContext(*window_);
   render::Renderer renderer(m, ro);
   DataPtr scratch = MakeData(m);
   mjvCamera free_camera;

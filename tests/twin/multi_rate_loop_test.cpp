@@ -18,13 +18,15 @@ class CountingPlugin : public Plugin {
     last_tick = ctx.tick;
     // the seam: applied forces written here act in this very step
     ctx.d->qfrc_applied[0] = force;
-    return stop_at >= 0 && ctx.tick >= stop_at ? PluginStatus::kDone : PluginStatus::kContinue;
+    return stop_at >= 0 && ctx.tick >= stop_at ? stop_with : PluginStatus::kContinue;
   }
+  void End(TickContext&) override { ++ends; }
   PluginStatus AfterStep(TickContext&) override {
     ++after;
     return PluginStatus::kContinue;
   }
-  int updates = 0, after = 0;
+  int updates = 0, after = 0, ends = 0;
+  PluginStatus stop_with = PluginStatus::kDone;
   int64_t last_tick = -1;
   int64_t stop_at = -1;
   double force = 0;
@@ -86,6 +88,22 @@ TEST_F(LoopTest, DoneEndsTheTrial) {
   const LoopOutcome out = loop.Run(10);
   EXPECT_EQ(out.reason, "done:stopper");
   EXPECT_EQ(out.ticks, 100);
+}
+
+// a person ending the trial early (Esc in the live view): its own reason, every End still runs
+TEST_F(LoopTest, StoppedEndsTheTrialWithItsOwnReason) {
+  m_->opt.timestep = 0.002;
+  MultiRateLoop loop(m_.get(), d_.get(), &events_);
+  CountingPlugin view("view", 0.004), other("other", 0.002);
+  view.stop_at = 51;
+  view.stop_with = PluginStatus::kStopped;
+  loop.Add(&other);
+  loop.Add(&view, Stage::kObservers);
+  const LoopOutcome out = loop.Run(10);
+  EXPECT_EQ(out.reason, "stopped:view");
+  EXPECT_EQ(out.ticks, 52);  // the first tick at or after 51 on the view's 2-tick period
+  EXPECT_EQ(view.ends, 1);
+  EXPECT_EQ(other.ends, 1);
 }
 
 TEST_F(LoopTest, AppliedForceWrittenBetweenStep1AndStep2ActsThisStep) {

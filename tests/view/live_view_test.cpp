@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -163,6 +164,30 @@ TEST(LiveView, WithoutADisplayItIsAClearErrorNamingDisplay) {
   EXPECT_NE(log.find("DISPLAY is not set"), std::string::npos) << log;
   EXPECT_NE(log.find("xvfb-run"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(dir / "out"));  // nothing ran, nothing was written
+}
+
+// the view's options are checked before anything opens; a mistake is a usage error (exit 2)
+TEST(LiveView, BadViewOptionsAreUsageErrors) {
+  const fs::path dir = TestDir("options");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--view-size", "640x480"}, "--view-size needs --view"},
+      {{"--view-screenshot", "a.png"}, "--view-screenshot needs --view"},
+      {{"--view", "--view-size", "641x480"}, "--view-size needs WxH with even whole numbers"},
+      {{"--view", "--view-size", "4294967936x480"}, "got '4294967936x480'"},
+      {{"--view", "--view-screenshot", "shot.jpg"}, "must end in .png"},
+  };
+  for (const auto& [extra, message] : cases) {
+    std::vector<std::string> args = {TELETWIN_CLI, "run", "scenarios/smoke_ur5.yaml", "--out", (dir / "out").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    Child run(args, std::string(":987"), dir / "log.txt");
+    const std::optional<int> st = run.Wait(kExitS);
+    ASSERT_TRUE(st.has_value());
+    ASSERT_TRUE(WIFEXITED(*st));
+    EXPECT_EQ(WEXITSTATUS(*st), 2) << extra.back();
+    const std::string log = ReadText(dir / "log.txt");
+    EXPECT_NE(log.find(message), std::string::npos) << log;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 TEST(LiveView, ABadDisplayIsAClearErrorNamingIt) {
