@@ -1,8 +1,15 @@
 #include "view/live_view.h"
 
 #include <GLFW/glfw3.h>
+#include <dirent.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <set>
 #include <cstdio>
 #include <exception>
 #include <thread>
@@ -15,6 +22,23 @@ namespace teletwin::view {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// the view yields to the trial: its threads (this one and the window's GL threads, llvmpipe's
+// rasterisers among them) run at nice +10, so on a busy machine drawing never delays the paced
+// loop (Linux: a thread's nice value is its own; raising it needs no privilege)
+constexpr int kViewNice = 10;
+
+std::set<long> Tasks() {
+  std::set<long> out;
+  if (DIR* d = opendir("/proc/self/task")) {
+    while (const dirent* e = readdir(d))
+      if (e->d_name[0] != '.') out.insert(std::strtol(e->d_name, nullptr, 10));
+    closedir(d);
+  }
+  return out;
+}
+
+int Renice(long tid) { return setpriority(PRIO_PROCESS, static_cast<id_t>(tid), kViewNice) == 0 ? 1 : 0; }
 
 double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -137,7 +161,9 @@ void ViewFeed::Publish(const mjData* d, bool ended) {
     std::swap(mailbox_, staging_);
     fresh_ = true;
   }
-  glfwPostEmptyEvent();  // wakes the window (allowed from any thread)
+  // no glfwPostEmptyEvent here: it takes Xlib's display lock, which the drawing thread (at a
+  // lower priority) holds while it swaps, so the paced loop would wait on it; the window polls
+  // at its frame rate instead
 }
 
 void ViewFeed::Start(TickContext& ctx) {
@@ -200,6 +226,7 @@ void ViewFeed::RequestStop(const std::string& reason) {
 std::string ViewStats::Summary() const {
   std::string s = "live view: " + std::to_string(frames) + " frames in " + Fixed(seconds, 1) + " s (" + Fixed(fps, 1) +
                   " fps), " + gl_renderer;
+  s += "; " + std::to_string(threads_reniced) + " view threads at nice +10";
   if (!screenshot.empty()) s += "; screenshot " + screenshot + " at t=" + Fixed(screenshot_time_s, 3) + " s";
   return s;
 }
@@ -211,8 +238,12 @@ LiveView::LiveView(ViewOptions options) : options_(std::move(options)), feed_(op
   w.width = options_.width;
   w.height = options_.height;
   w.title = "teletwin";
+  const std::set<long> before = Tasks();
   window_ = std::make_unique<GlfwWindow>(w);
   stats_.gl_renderer = window_->info().renderer;
+  // the threads the window's GL made (the trial's thread does not exist yet)
+  for (long tid : Tasks())
+    if (!before.count(tid)) stats_.threads_reniced += Renice(tid);
 }
 
 LiveView::~LiveView() = default;
@@ -229,6 +260,8 @@ void LiveView::Run(const std::function<void()>& trial_body) {
     done = true;
     glfwPostEmptyEvent();
   });
+  // this thread draws; the trial's thread, made above, keeps its priority
+  stats_.threads_reniced += Renice(syscall(SYS_gettid));
   try {
     DrawLoop(done);
   } catch (const std::exception& e) {
@@ -284,7 +317,8 @@ void LiveView::DrawLoop(const std::atomic<bool>& done) {
   int64_t fps_n0 = 0;
   double fps_now = 0;
   while (!done.load()) {
-    const double wait = have && drawn_once ? std::max(0.0, frame_s - SecondsSince(last_draw)) : 0.05;
+    // the loop does not wake the window (ViewFeed::Publish): it looks for a snapshot every frame
+    const double wait = drawn_once ? std::clamp(frame_s - SecondsSince(last_draw), 0.001, frame_s) : 0.005;
     window_->PollEvents(wait);
     handle_stop_keys();
     if (input.camera_step != 0) {

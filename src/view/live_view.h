@@ -116,6 +116,7 @@ struct ViewStats {
   std::string gl_renderer;
   std::string screenshot;      // the file written ("" when none)
   double screenshot_time_s = -1;  // the simulation time of the screenshot's frame
+  int threads_reniced = 0;     // the view's threads lowered to nice +10 (the window's GL threads, the drawing thread)
   std::string Summary() const;
 };
 

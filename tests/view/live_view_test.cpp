@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -123,6 +124,7 @@ class Child {
     }
     return status_;
   }
+  pid_t Pid() const { return pid_; }
   bool Running() {
     int st = 0;
     if (!status_ && waitpid(pid_, &st, WNOHANG) == pid_) status_ = st;
@@ -229,6 +231,27 @@ TEST(LiveView, TheWindowShowsTheRobotAndEscEndsTheTrialWithItsFiles) {
   xs.Size(w, &ww, &wh);
   EXPECT_EQ(ww, kW);
   EXPECT_EQ(wh, kH);
+  // the view yields to the trial: the drawing thread (the main one) and llvmpipe's rasterisers
+  // of the window run at nice 10, the trial's thread at the nice teletwin started with
+  int view_threads = 0, llvmpipe = 0, normal = 0;
+  for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(run.Pid()) + "/task")) {
+    const std::string stat = ReadText(task.path() / "stat");
+    const std::string name = ReadText(task.path() / "comm");
+    // fields after the ")" of the name: state(3) ... nice is field 19
+    std::istringstream rest(stat.substr(stat.rfind(')') + 2));
+    std::string field;
+    for (int f = 3; f <= 19 && rest >> field; ++f) {
+    }
+    const int nice = std::stoi(field);
+    if (nice == 10) ++view_threads;
+    if (nice == 10 && name.rfind("llvmpipe", 0) == 0) ++llvmpipe;
+    if (nice == 0) ++normal;
+    if (task.path().filename() == std::to_string(run.Pid())) EXPECT_EQ(nice, 10) << "the drawing (main) thread";
+  }
+  EXPECT_GE(llvmpipe, 1);
+  EXPECT_GE(view_threads, 2);
+  EXPECT_GE(normal, 1);  // the trial's thread (and the video's OSMesa rasterisers)
+
   // let the trial run a while of real time, then Esc
   const auto shown_at = Clock::now();
   std::this_thread::sleep_for(std::chrono::milliseconds(2000));
