@@ -4,7 +4,7 @@
 
 operator:
   device: htc_vive                 # sec. II.A: HTC Vive headset + two hand controllers
-  tracking_rate_hz: 90             # not in the seed: the Vive's 90 Hz tracking/display rate
+  tracking_rate_hz: 90             # not in the seed: the Vive's 90 Hz tracking/display rate; the operator model samples at it, and the tremor filter runs on these samples
   right_controller: pose_source    # Fig. 1 caption: right controller pose drives the gripper
   left_controller: start_stop      # Fig. 1 caption: left controller starts/stops teleoperation
   clutch: toggle_on_press          # sec. II.B "initial teleoperation timestep": start poses re-recorded at every engage
@@ -18,6 +18,7 @@ mapping:                           # sec. II.B, eq. 7: p_g' = p_g0 + alpha R_hr 
   scale_rotation: true             # eq. 7 text: alpha scales the rotation angle too
   orientation_mode: compose        # eq. 7 adds Euler differences; compose is the exact form, seed_euler_add the printed one
   euler_convention: zyx_rpy        # eqs. 4, 9: R = Rz(rz) Ry(ry) Rx(rx)
+  gripper_point_m: 0.122           # sec. II.B: eq. 7 maps p_g, the gripper's position; not in the seed: the tcp between the finger pads of ur5.xml, 122 mm along flange z
   R_hr:                            # sec. II.B Fig. 2: VR frame (y up) into robot base frame (z up); calibrate per room
     - [0, 0, -1]
     - [-1, 0, 0]

@@ -42,13 +42,19 @@ double StudentT975(int df) {
 }
 
 PairedDifference ComparePaired(const std::vector<TrialRecord>& records, const PairedComparison& cmp) {
+  // the compared value of a record, NaN when it does not count
+  auto value = [&cmp](const TrialRecord& r) {
+    if (cmp.metric.empty()) return r.success ? r.time_s : std::numeric_limits<double>::quiet_NaN();
+    const auto it = r.metrics.find(cmp.metric);
+    return it == r.metrics.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+  };
   std::map<std::pair<int, int>, double> base;
   for (const auto& r : records)
-    if (r.case_id == cmp.baseline && r.success) base[{r.subject, r.trial}] = r.time_s;
+    if (r.case_id == cmp.baseline && !std::isnan(value(r))) base[{r.subject, r.trial}] = value(r);
   std::vector<double> d;
   for (const auto& r : records) {
-    if (r.case_id != cmp.case_id || !r.success) continue;
-    if (auto it = base.find({r.subject, r.trial}); it != base.end()) d.push_back(r.time_s - it->second);
+    if (r.case_id != cmp.case_id || std::isnan(value(r))) continue;
+    if (auto it = base.find({r.subject, r.trial}); it != base.end()) d.push_back(value(r) - it->second);
   }
   PairedDifference p;
   p.n = static_cast<int>(d.size());
@@ -253,11 +259,19 @@ std::string WriteExperimentTables(const std::string& dir, const std::string& exp
   }
   for (const PairedComparison& cmp : paired) {
     const PairedDifference p = ComparePaired(records, cmp);
-    summary["paired"].push_back({{"case", cmp.case_id}, {"baseline", cmp.baseline}, {"n", p.n},
-                                 {"mean_diff_s", JsonNumber(p.mean_diff_s)},
-                                 {"ci95_s", nlohmann::json::array({JsonNumber(p.ci95_lo_s), JsonNumber(p.ci95_hi_s)})}});
-    std::snprintf(line, sizeof(line), "%-8s %-8s %4d %14.2f   [%8.2f, %8.2f]\n", cmp.case_id.c_str(), cmp.baseline.c_str(), p.n,
-                  p.mean_diff_s, p.ci95_lo_s, p.ci95_hi_s);
+    const nlohmann::json ci = nlohmann::json::array({JsonNumber(p.ci95_lo_s), JsonNumber(p.ci95_hi_s)});
+    if (cmp.metric.empty())
+      summary["paired"].push_back({{"case", cmp.case_id}, {"baseline", cmp.baseline}, {"n", p.n},
+                                   {"mean_diff_s", JsonNumber(p.mean_diff_s)}, {"ci95_s", ci}});
+    else
+      summary["paired"].push_back({{"case", cmp.case_id}, {"baseline", cmp.baseline}, {"metric", cmp.metric}, {"n", p.n},
+                                   {"mean_diff", JsonNumber(p.mean_diff_s)}, {"ci95", ci}});
+    if (cmp.metric.empty())
+      std::snprintf(line, sizeof(line), "%-8s %-8s %4d %14.2f   [%8.2f, %8.2f]\n", cmp.case_id.c_str(), cmp.baseline.c_str(), p.n,
+                    p.mean_diff_s, p.ci95_lo_s, p.ci95_hi_s);
+    else
+      std::snprintf(line, sizeof(line), "%-8s %-8s %4d %14.4g   [%8.4g, %8.4g] %s\n", cmp.case_id.c_str(), cmp.baseline.c_str(),
+                    p.n, p.mean_diff_s, p.ci95_lo_s, p.ci95_hi_s, cmp.metric.c_str());
     text += line;
   }
   fs::create_directories(dir);

@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace teletwin {
@@ -73,9 +74,14 @@ double ScenarioTicks(const std::string& file, const std::vector<std::string>& ov
 // may keep a reference to
 using ExperimentUnitsFn = std::function<std::vector<ExperimentUnit>(const ExperimentOptions&, const Registry& registry)>;
 
-// a comparison of two cases on paired trials: the same subject and trial index in both
+// a comparison of two cases on paired trials: the same subject and trial index in both; of the
+// task time over pairs where both succeeded, or (metric given) of a metric of TrialRecord::metrics
+// over pairs where both trials report it
 struct PairedComparison {
+  PairedComparison(std::string case_id_, std::string baseline_, std::string metric_ = {})
+      : case_id(std::move(case_id_)), baseline(std::move(baseline_)), metric(std::move(metric_)) {}
   std::string case_id, baseline;
+  std::string metric;  // empty: the task time
 };
 
 // writes an experiment's own tables into options.out_dir instead of WriteExperimentTables; returns
@@ -114,7 +120,9 @@ uint64_t TrialSeed(uint64_t seed, const std::string& case_id, int subject, int t
 uint64_t PairedTrialSeed(uint64_t seed, int subject, int trial);
 
 // mean difference of paired times (case minus baseline) with its 95 % confidence interval
-// (Student's t on n - 1 degrees of freedom); n pairs where both trials succeeded
+// (Student's t on n - 1 degrees of freedom); n pairs where both trials succeeded (for a metric:
+// where both report it, successful or not); in summary.json a metric's entry names it (`metric`)
+// and gives `mean_diff` and `ci95` in the metric's unit
 struct PairedDifference {
   int n = 0;
   double mean_diff_s = 0;

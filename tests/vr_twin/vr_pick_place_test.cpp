@@ -10,6 +10,11 @@
 
 #include "robots/ur5/ur5_ik.h"
 #include "robots/ur5/ur_controller.h"
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "scenario/experiment.h"
+#include "scenario/registry.h"
 #include "scenario/trial.h"
 #include "scenario/twin_driver.h"
 
@@ -40,6 +45,13 @@ TEST(VrPickPlace, TaskASucceeds) {
   EXPECT_GE(r.metrics.at("task.grasps"), 1);
   EXPECT_GT(r.metrics.at("teleop.tracking_rms_m"), 0);
   EXPECT_LT(r.metrics.at("robot.max_speed_ratio"), kSpeedMargin);
+  // the filter and eq. 7 run on the Vive's 90 Hz samples, not the 125 Hz robot cycles: from
+  // the first sample (t = 0) to the last before the end, one every 1/90 s
+  const double end_s = r.metrics.at("sim.time_s");
+  EXPECT_NEAR(r.metrics.at("teleop.samples"), std::floor(end_s * 90) + 1, 2.0) << end_s;
+  // the operator paces its hand on the gripper it sees: tracking within a few cm (the open-loop
+  // hand of before: 47-91 mm rms, docs/SEED003.md)
+  EXPECT_LT(r.metrics.at("teleop.tracking_rms_m"), 0.03);
 }
 
 TEST(VrPickPlace, TaskBSucceeds) {
@@ -151,24 +163,141 @@ plugins:
   EXPECT_LT(((p1 - p0) - expected).norm(), kFollowTolerance_m) << (p1 - p0).transpose() << " vs " << expected.transpose();
 }
 
-TEST(VrPickPlaceExperiment, WritesTablesDeterministically) {
+// the units of the experiment's cases `keep` (labels "case <id> subject ..."), run in order
+std::vector<TrialRecord> RunCases(const std::vector<std::string>& keep, const ExperimentOptions& o) {
+  const Registry& reg = Registry::Instance();
+  const ExperimentInfo* info = reg.Experiment("vr-pick-place");
+  EXPECT_NE(info, nullptr);
+  std::vector<TrialRecord> out;
+  if (!info) return out;
+  for (const ExperimentUnit& u : info->units(o, reg))
+    for (const std::string& c : keep)
+      if (u.label.rfind("case " + c + " ", 0) == 0)
+        for (auto& r : u.run(UnitContext{}).records) out.push_back(std::move(r));
+  return out;
+}
+
+TEST(VrPickPlaceExperiment, CommonRandomNumbersAndPairedTablesAreDeterministic) {
+  ExperimentOptions o;
+  o.subjects = 1;
+  o.trials = 2;
+  o.seed = 7;
+  o.quiet = true;
+  const std::vector<std::string> cases = {"a", "a-nofilter"};
+  const std::vector<TrialRecord> r1 = RunCases(cases, o), r2 = RunCases(cases, o);
+  ASSERT_EQ(r1.size(), 4u);
+  ASSERT_EQ(r2.size(), 4u);
+  // common random numbers: subject 1's trial t has the same seed in both cases, PairedTrialSeed's
+  std::map<std::pair<int, int>, std::set<uint64_t>> seeds;
+  for (const TrialRecord& r : r1) seeds[{r.subject, r.trial}].insert(r.seed);
+  ASSERT_EQ(seeds.size(), 2u);
+  for (const auto& [key, s] : seeds) {
+    EXPECT_EQ(s.size(), 1u);
+    EXPECT_EQ(*s.begin(), PairedTrialSeed(7, key.first, key.second));
+  }
+  // determinism: bit-identical records
+  for (size_t i = 0; i < r1.size(); ++i) {
+    EXPECT_EQ(r1[i].case_id, r2[i].case_id);
+    EXPECT_EQ(r1[i].time_s, r2[i].time_s);
+    EXPECT_EQ(r1[i].metrics, r2[i].metrics);
+  }
+  // the tables: summary.json `paired` for the filter against no filter, time and a metric,
+  // equal to the differences computed here by hand
+  const ExperimentInfo* info = Registry::Instance().Experiment("vr-pick-place");
   const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "vr_experiment";
-  auto run = [&](const std::string& sub) {
-    const std::string cmd = std::string(TELETWIN_CLI) + " experiment vr-pick-place --subjects 1 --trials 1 --seed 7 --quiet --out " +
-                            (dir / sub).string() + " > /dev/null 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    std::ifstream f(dir / sub / "trials.csv");
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-  };
   fs::remove_all(dir);
-  const std::string a = run("1"), b = run("2");
-  EXPECT_FALSE(a.empty());
-  EXPECT_EQ(a, b);
-  EXPECT_NE(a.find("\na,1,"), std::string::npos) << a;
-  EXPECT_TRUE(fs::exists(dir / "1" / "summary.json"));
-  EXPECT_TRUE(fs::exists(dir / "1" / "summary.csv"));
+  WriteExperimentTables(dir.string(), "vr-pick-place", o, r1, info->paired);
+  std::ifstream f(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  auto find = [&](const TrialRecord& rec, const std::string& c) -> const TrialRecord* {
+    for (const TrialRecord& x : r1)
+      if (x.case_id == c && x.subject == rec.subject && x.trial == rec.trial) return &x;
+    return nullptr;
+  };
+  double diff_time = 0, diff_rms = 0;
+  int n_time = 0;
+  for (const TrialRecord& x : r1) {
+    if (x.case_id != "a-nofilter") continue;
+    const TrialRecord* b = find(x, "a");
+    ASSERT_NE(b, nullptr);
+    diff_rms += x.metrics.at("teleop.tracking_rms_m") - b->metrics.at("teleop.tracking_rms_m");
+    if (x.success && b->success) {
+      diff_time += x.time_s - b->time_s;
+      ++n_time;
+    }
+  }
+  bool saw_time = false, saw_rms = false;
+  for (const auto& e : j.at("paired")) {
+    if (e.at("case") != "a-nofilter" || e.at("baseline") != "a") continue;
+    if (!e.contains("metric")) {
+      saw_time = true;
+      EXPECT_EQ(e.at("n"), n_time);
+      if (n_time > 0) EXPECT_NEAR(e.at("mean_diff_s").get<double>(), diff_time / n_time, 1e-12);
+      EXPECT_EQ(e.at("ci95_s").size(), 2u);
+    } else if (e.at("metric") == "teleop.tracking_rms_m") {
+      saw_rms = true;
+      EXPECT_EQ(e.at("n"), 2);
+      EXPECT_NEAR(e.at("mean_diff").get<double>(), diff_rms / 2, 1e-12);
+      EXPECT_EQ(e.at("ci95").size(), 2u);
+    }
+  }
+  EXPECT_TRUE(saw_time);
+  EXPECT_TRUE(saw_rms);
+  // trials.csv: the seed column equal across the cases
+  std::ifstream t(dir / "trials.csv");
+  std::stringstream ss;
+  ss << t.rdbuf();
+  EXPECT_NE(ss.str().find("\na,1,subject1,1," + std::to_string(PairedTrialSeed(7, 0, 0)) + ","), std::string::npos) << ss.str();
+  EXPECT_NE(ss.str().find("\na-nofilter,1,subject1,1," + std::to_string(PairedTrialSeed(7, 0, 0)) + ","), std::string::npos);
+}
+
+TEST(VrPickPlaceExperiment, NamesTheSeedsComparisons) {
+  const ExperimentInfo* info = Registry::Instance().Experiment("vr-pick-place");
+  ASSERT_NE(info, nullptr);
+  std::set<std::string> pairs;
+  for (const PairedComparison& p : info->paired) pairs.insert(p.case_id + "|" + p.baseline + "|" + p.metric);
+  for (const char* want : {"b|a|", "c|a|", "a-nofilter|a|", "a-nofilter|a|teleop.gripper_accel_rms_m_s2", "a-alpha0.5|a|",
+                           "a-alpha2|a|", "c-euler|c|", "a-open|a|teleop.tracking_rms_m"})
+    EXPECT_EQ(pairs.count(want), 1u) << want;
+}
+
+// eq. 7 on p_g: turning the controller 20 deg about a horizontal axis turns the gripper about its
+// own point (the tcp 122 mm below the flange): p_g stays, the flange swings by 2 * 0.122 * sin(10 deg)
+TEST(VrTeleop, RotationTurnsTheGripperAboutItsPoint) {
+  const std::string yaml = R"(robot: ur5
+scene: models/scenes/ur5_pick_place_a.xml
+duration_s: 4
+expect_termination: duration
+operator:
+  model: scripted
+  keyframes:
+    - {t: 0, right_hand: [0, 1.1, 0.3]}
+    - {t: 0.3, right_hand: [0, 1.1, 0.3], buttons: [left_menu]}
+    - {t: 0.5, right_hand: [0, 1.1, 0.3]}
+    - {t: 2.0, right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}
+    - {t: 4.0, right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}
+plugins:
+  - type: vr_teleop
+    name: teleop
+)";
+  const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "vr_pg";
+  fs::create_directories(dir);
+  std::ofstream(dir / "pg.yaml") << yaml;
+  Trial t(LoadScenario((dir / "pg.yaml").string()));
+  Pose tcp;
+  tcp.setIdentity();
+  tcp.translation() = Vec3(0, 0, 0.122);
+  JointState s;
+  t.Twin().Read(0, s);
+  const Pose X0 = vr::UrForwardKinematics(s.q_rad);
+  const TrialResult r = t.Run();
+  ASSERT_EQ(r.outcome.reason, "duration");
+  t.Twin().Read(0, s);
+  const Pose X1 = vr::UrForwardKinematics(s.q_rad);
+  EXPECT_LT(((X1 * tcp).translation() - (X0 * tcp).translation()).norm(), 2e-3);
+  EXPECT_NEAR((X1.translation() - X0.translation()).norm(), 2 * 0.122 * std::sin(DegToRad(10)), 3e-3);
+  // the rotation itself: 20 deg
+  EXPECT_NEAR(Eigen::AngleAxisd(X1.linear() * X0.linear().transpose()).angle(), DegToRad(20), DegToRad(0.5));
 }
 
 }  // namespace

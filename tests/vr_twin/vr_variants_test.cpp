@@ -36,14 +36,17 @@ TEST(VrVariants, JitterOnTheLinkBreaksTheMovelStream) {
   // The movel targets cross the link to the UR controller at the robot end (as URScript does):
   // with 10 ms of jitter on an 8 ms stream, targets bunch up and gaps open, each gap lets the
   // running movel arrive and stop, and the next one starts from rest. The task slows down or
-  // times out; the same delay without jitter does not (previous test).
+  // times out; the same delay without jitter does not (previous test). (The operator paces its
+  // hand on the gripper it sees, so it waits for the stalling robot instead of clutching more.)
   const TrialResult steady = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05"});
   const TrialResult jittered = RunTask("scenarios/vr_pick_place_a.yaml", {"link.delay_s=0.05", "link.jitter_s=0.01"});
   ASSERT_TRUE(steady.success) << steady.failure;
   if (jittered.success) {
     EXPECT_GT(jittered.metrics.at("task.task_time_s"), steady.metrics.at("task.task_time_s") + 2.0);
   }
-  EXPECT_GT(jittered.metrics.at("teleop.clutches"), steady.metrics.at("teleop.clutches"));
+  // each gap stops the gripper and the next target starts it again: the gripper path is jerky
+  // (its rms acceleration: 20 against 6.6 m/s^2 for seed 1)
+  EXPECT_GT(jittered.metrics.at("teleop.gripper_accel_rms_m_s2"), 2.0 * steady.metrics.at("teleop.gripper_accel_rms_m_s2"));
   EXPECT_EQ(jittered.metrics.at("robot.safety_stops"), 0);
 }
 

@@ -1,5 +1,6 @@
 #include "seeds/seed003/pick_place_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -94,6 +95,17 @@ bool MujocoTaskObserver::Observe(double, VrTaskView& v) {
   v.p_tcp_m = X_tcp.translation();
   v.tcp_yaw_rad = std::atan2(X_tcp.linear()(1, 0), X_tcp.linear()(0, 0));
   v.gripper_opening_m = scene_.view.GripperPosition(d_);
+  // the seed's cameras (side and top, the scene's first two): where they are and where they look
+  // (a MuJoCo camera looks along -z of its frame)
+  const int cameras = std::min(m->ncam, 2);
+  v.cameras = cameras;
+  Vec3* pos[2] = {&v.p_camera0_m, &v.p_camera1_m};
+  Vec3* axis[2] = {&v.camera0_axis, &v.camera1_axis};
+  for (int c = 0; c < cameras; ++c) {
+    const Mat3 R = XMat(d_->cam_xmat + 9 * c);
+    *pos[c] = X_BaseWorld * Vec3(Eigen::Map<const Vec3>(d_->cam_xpos + 3 * c));
+    *axis[c] = X_BaseWorld.linear() * (-R.col(2));
+  }
   return true;
 }
 

@@ -1,5 +1,7 @@
 #include "seeds/seed003/vr_operator_model.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -11,7 +13,15 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kCubeHalf_m = 0.025;        // the tasks' 5 cm cubes
-constexpr double kYawTolerance_rad = DegToRad(3.0);  // the operator's own yaw criterion
+constexpr double kCubeEdge_m = 2 * kCubeHalf_m;
+// Fitts' effective width: a movement timed for a tolerance W lands with sd W / 4.133 (Crossman,
+// Welford; MacKenzie 1992; ISO 9241-9)
+constexpr double kEffectiveWidthPerSd = 4.133;
+constexpr double kPaceTau_s = 0.1;           // the hand slows to a stop / speeds up in about this time (chosen)
+constexpr double kVelocityWindow_s = 0.04;   // the seen gripper's velocity from views this far apart (chosen)
+constexpr double kHistoryStep_s = 0.005;     // views kept at most this often
+constexpr double kViaTolerance_m = 0.01;     // via points above the cube and the goal (chosen)
+constexpr double kYawViaTolerance_rad = DegToRad(5.0);  // yaw tolerance where no precision phase needs it (chosen)
 constexpr double kButtonHold_s = 0.12;       // a press of the clutch button
 constexpr double kTriggerRate_per_s = 8.0;   // trigger travel per second (full pull in 125 ms)
 constexpr double kGripClose_s = 0.6;         // the operator waits this long for the fingers to close
@@ -27,7 +37,56 @@ double WrapQuarter(double a) {
 
 double Clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
 
+struct Eye {
+  Vec3 p, axis;
+};
+
+int Eyes(const VrTaskView& v, Eye* eyes) {
+  int n = 0;
+  const int cams = static_cast<int>(v.cameras);
+  if (cams >= 1) eyes[n++] = {v.p_camera0_m, v.camera0_axis.normalized()};
+  if (cams >= 2) eyes[n++] = {v.p_camera1_m, v.camera1_axis.normalized()};
+  if (n == 0) eyes[n++] = {Vec3::Zero(), -Vec3::UnitZ()};  // no cameras: one view 1 m above, looking down
+  return n;
+}
+
+// sd of the error of a difference of two independent estimates (the larger principal axis) [m]
+double RelativeSigma(const VrTaskView& v, const Vec3& a, const Vec3& b, double angle_rad) {
+  const Mat3 S = PerceptionCovariance(v, a, angle_rad) + PerceptionCovariance(v, b, angle_rad);
+  return std::sqrt(Eigen::SelfAdjointEigenSolver<Mat3>(S, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+}
+
 }  // namespace
+
+Mat3 PerceptionCovariance(const VrTaskView& view, const Vec3& p, double angle_rad) {
+  Eye eyes[2];
+  const int n = Eyes(view, eyes);
+  Mat3 info = Mat3::Zero();
+  for (int i = 0; i < n; ++i) {
+    Vec3 r = p - eyes[i].p;
+    double d = r.norm();
+    if (view.cameras == 0) {  // the virtual view: 1 m away along its axis
+      d = 1.0;
+      r = eyes[i].axis;
+    }
+    const Vec3 a = r / std::max(d, 1e-9);  // the line of sight
+    const double s_img = std::max(d * angle_rad, 1e-6), s_depth = std::max(d * kMonocularDepthFraction, 1e-6);
+    const Mat3 P = a * a.transpose();
+    info += (Mat3::Identity() - P) / (s_img * s_img) + P / (s_depth * s_depth);
+  }
+  return info.inverse();
+}
+
+double YawPerceptionSigma(const VrTaskView& view, const Vec3& p, double angle_rad, double edge_m) {
+  Eye eyes[2];
+  const int n = Eyes(view, eyes);
+  int best = 0;
+  for (int i = 1; i < n; ++i)
+    if (-eyes[i].axis.z() > -eyes[best].axis.z()) best = i;
+  const double d = view.cameras == 0 ? 1.0 : (p - eyes[best].p).norm();
+  const double down = std::max(-eyes[best].axis.z(), 0.2);  // foreshortening of the top face
+  return angle_rad * d / (edge_m * down);
+}
 
 const char* ToString(VrTaskPhase p) {
   switch (p) {
@@ -55,9 +114,11 @@ VrSubjectParams DrawSubject(uint64_t subject_seed, int subject) {
   p.grip_delay_s = Clamp(r.Normal(0.2, 0.05), 0.08, 0.4);
   p.tremor_hz = r.Uniform(8.0, 12.0);
   p.tremor_amplitude_m = Clamp(r.Normal(8e-4, 3e-4), 2e-4, 2e-3);
-  p.perception_sigma_m = Clamp(r.Normal(1.5e-3, 0.4e-3), 0.5e-3, 3e-3);
-  p.perception_yaw_sigma_rad = DegToRad(Clamp(r.Normal(1.0, 0.3), 0.3, 2.0));
   p.reach_radius_m = Clamp(r.Normal(0.28, 0.04), 0.18, 0.4);
+  // drawn after the ones above, so that their draws stay what they were
+  p.perception_angle_rad = Clamp(r.Normal(1.75e-3, 0.25e-3), 1e-3, 3e-3);  // ~1 Vive pixel (1.7 mrad)
+  p.visual_delay_s = Clamp(r.Normal(0.15, 0.025), 0.1, 0.2);              // 100-200 ms (header)
+  p.lead_tolerance_m = Clamp(r.Normal(0.03, 0.008), 0.015, 0.05);         // chosen
   return p;
 }
 
@@ -75,8 +136,14 @@ VrOperatorModel::VrOperatorModel(VrOperatorConfig config)
   positive("reach_radius_m", s.reach_radius_m);
   positive("tremor_hz", s.tremor_hz);
   positive("settle_speed_m_s", config_.settle_speed_m_s);
-  if (s.fitts_a_s < 0 || s.reaction_s < 0 || s.grip_delay_s < 0 || s.tremor_amplitude_m < 0 || s.perception_sigma_m < 0)
-    throw std::invalid_argument("VrOperatorConfig: subject times, amplitudes and sigmas must be >= 0");
+  positive("perception_angle_rad", s.perception_angle_rad);
+  positive("lead_tolerance_m", s.lead_tolerance_m);
+  if (s.fitts_a_s < 0 || s.reaction_s < 0 || s.grip_delay_s < 0 || s.tremor_amplitude_m < 0)
+    throw std::invalid_argument("VrOperatorConfig: subject times and amplitudes must be >= 0");
+  if (!(s.visual_delay_s >= 0 && s.visual_delay_s <= 0.4))
+    throw std::invalid_argument("VrOperatorConfig: visual_delay_s = " + std::to_string(s.visual_delay_s) + " must be in [0, 0.4]");
+  if (!(config_.sample_rate_hz >= 0 && config_.sample_rate_hz <= 2000))
+    throw std::invalid_argument("VrOperatorConfig: sample_rate_hz = " + std::to_string(config_.sample_rate_hz) + " must be in [0, 2000]");
   for (double& ph : tremor_phase_) ph = noise_.Uniform(0.0, 2.0 * kPi);
   seg_p0_ = seg_p1_ = p_hand_V_m_;
   wait_until_s_ = config_.start_delay_s;
@@ -90,7 +157,9 @@ VrTaskChannels MakeVrTaskChannels() {
                          C::Number("task.goal_rim_z", &V::goal_rim_z_m), C::Flag("task.goal_has_yaw", &V::goal_has_yaw),
                          C::Number("task.goal_yaw", &V::goal_yaw_rad), C::Number("task.obstacle_top_z", &V::obstacle_top_z_m),
                          C::Vector("task.tcp", &V::p_tcp_m), C::Number("task.tcp_yaw", &V::tcp_yaw_rad),
-                         C::Number("task.gripper_opening", &V::gripper_opening_m)});
+                         C::Number("task.gripper_opening", &V::gripper_opening_m), C::Number("task.cameras", &V::cameras),
+                         C::Vector("task.camera0", &V::p_camera0_m), C::Vector("task.camera0_axis", &V::camera0_axis),
+                         C::Vector("task.camera1", &V::p_camera1_m), C::Vector("task.camera1_axis", &V::camera1_axis)});
 }
 
 DeviceStatus VrOperatorModel::Feedback(double, const OperatorFeedback& fb) {
@@ -119,22 +188,55 @@ void VrOperatorModel::Attach(VrTaskObserver* observer, const VrMappingKnowledge&
   u_yaw_V_ = (mapping_.R_RobotVr.transpose() * Vec3::UnitZ()).normalized();
 }
 
-bool VrOperatorModel::See(double now_s) {
-  // what a person judges from the camera images: every position and yaw with its own error
+Vec3 VrOperatorModel::PerceptionNoise(const Vec3& p) {
+  const Mat3 S = PerceptionCovariance(seen_, p, subject_.perception_angle_rad);
+  const Mat3 L = S.llt().matrixL();
+  Vec3 z;
+  for (int i = 0; i < 3; ++i) z[i] = noise_.Normal();
+  return L * z;
+}
+
+bool VrOperatorModel::See(double) {
+  // what a person judges from the camera images: every position and yaw with its own error,
+  // from the cameras' geometry (PerceptionCovariance)
   VrTaskView v = seen_;
-  const double sp = subject_.perception_sigma_m, sy = subject_.perception_yaw_sigma_rad;
-  auto jitter = [&](Vec3& p) {
-    for (int i = 0; i < 3; ++i) p[i] += noise_.Normal(0.0, sp);
-  };
-  jitter(v.p_cube_m);
-  jitter(v.p_goal_m);
-  jitter(v.p_tcp_m);
-  v.cube_yaw_rad += noise_.Normal(0.0, sy);
-  v.goal_yaw_rad += noise_.Normal(0.0, sy);
-  v.tcp_yaw_rad += noise_.Normal(0.0, sy);
+  const double a = subject_.perception_angle_rad;
+  v.p_cube_m += PerceptionNoise(seen_.p_cube_m);
+  v.p_goal_m += PerceptionNoise(seen_.p_goal_m);
+  v.p_tcp_m += PerceptionNoise(seen_.p_tcp_m);
+  v.cube_yaw_rad += noise_.Normal(0.0, YawPerceptionSigma(seen_, seen_.p_cube_m, a, kCubeEdge_m));
+  v.goal_yaw_rad += noise_.Normal(0.0, YawPerceptionSigma(seen_, seen_.p_goal_m, a, kCubeEdge_m));
+  v.tcp_yaw_rad += noise_.Normal(0.0, YawPerceptionSigma(seen_, seen_.p_tcp_m, a, kCubeEdge_m));
   noisy_ = v;
-  (void)now_s;
   return seen_valid_;
+}
+
+void VrOperatorModel::Look(double now_s) {
+  VrTaskView v;
+  const int newest = (history_head_ + kHistory - 1) % kHistory;
+  if (observer_->Observe(now_s, v) && (history_n_ == 0 || now_s - history_t_[newest] >= kHistoryStep_s)) {
+    history_[history_head_] = v;
+    history_t_[history_head_] = now_s;
+    history_head_ = (history_head_ + 1) % kHistory;
+    history_n_ = std::min(history_n_ + 1, kHistory);
+  }
+  // the newest view at least visual_delay_s old, and one kVelocityWindow_s older for the motion
+  auto at = [&](double t) -> int {
+    for (int k = 0; k < history_n_; ++k) {
+      const int i = (history_head_ + kHistory - 1 - k) % kHistory;
+      if (history_t_[i] <= t + 1e-12) return i;
+    }
+    return -1;
+  };
+  const int i = at(now_s - subject_.visual_delay_s);
+  if (i < 0) return;  // nothing that old seen yet
+  seen_ = history_[i];
+  seen_valid_ = true;
+  const int j = at(history_t_[i] - kVelocityWindow_s);
+  if (j >= 0 && history_t_[i] > history_t_[j]) {
+    tcp_velocity_m_s_ = (history_[i].p_tcp_m - history_[j].p_tcp_m) / (history_t_[i] - history_t_[j]);
+    tcp_speed_m_s_ = tcp_velocity_m_s_.norm();
+  }
 }
 
 double VrOperatorModel::TransportZ() const {
@@ -143,19 +245,29 @@ double VrOperatorModel::TransportZ() const {
   return top + config_.clearance_m + kCubeHalf_m;
 }
 
-Vec3 VrOperatorModel::PhaseTarget(bool* carry, double* W_m, double* e_yaw_rad) const {
+Vec3 VrOperatorModel::PhaseTarget(bool* carry, double* W_m, double* e_yaw_rad, double* yaw_tol_rad) const {
   const VrTaskView& v = noisy_;
+  const double a = subject_.perception_angle_rad;
   *carry = false;
   *e_yaw_rad = 0;
+  *yaw_tol_rad = kYawViaTolerance_rad;
   const double grip_yaw_err = WrapQuarter(v.cube_yaw_rad - v.tcp_yaw_rad);
+  // precision subgoals: within twice the error of the seen relative position / yaw
+  auto yaw_tol = [&](const Vec3& p1, const Vec3& p2) {
+    return 2.0 * std::hypot(YawPerceptionSigma(seen_, p1, a, kCubeEdge_m), YawPerceptionSigma(seen_, p2, a, kCubeEdge_m));
+  };
+  const double grip_W = 2.0 * RelativeSigma(seen_, seen_.p_cube_m, seen_.p_tcp_m, a);
+  const double stack_W = 2.0 * RelativeSigma(seen_, seen_.p_cube_m, seen_.p_goal_m, a);
   switch (phase_) {
     case VrTaskPhase::kAboveCube:
-      *W_m = 0.01;
+      *W_m = kViaTolerance_m;
       *e_yaw_rad = grip_yaw_err;
+      *yaw_tol_rad = yaw_tol(seen_.p_cube_m, seen_.p_tcp_m);
       return Vec3(v.p_cube_m.x(), v.p_cube_m.y(), v.p_cube_m.z() + config_.approach_height_m);
     case VrTaskPhase::kDown:
-      *W_m = 0.004;
+      *W_m = grip_W;
       *e_yaw_rad = grip_yaw_err;
+      *yaw_tol_rad = yaw_tol(seen_.p_cube_m, seen_.p_tcp_m);
       return v.p_cube_m;
     case VrTaskPhase::kLift:
       *carry = true;
@@ -163,19 +275,25 @@ Vec3 VrOperatorModel::PhaseTarget(bool* carry, double* W_m, double* e_yaw_rad) c
       return Vec3(v.p_cube_m.x(), v.p_cube_m.y(), TransportZ());
     case VrTaskPhase::kAboveGoal:
       *carry = true;
-      *W_m = v.goal_has_yaw ? 0.004 : 0.01;
-      if (v.goal_has_yaw) *e_yaw_rad = WrapQuarter(v.goal_yaw_rad - v.cube_yaw_rad);
+      *W_m = v.goal_has_yaw ? stack_W : kViaTolerance_m;
+      if (v.goal_has_yaw) {
+        *e_yaw_rad = WrapQuarter(v.goal_yaw_rad - v.cube_yaw_rad);
+        *yaw_tol_rad = yaw_tol(seen_.p_cube_m, seen_.p_goal_m);
+      }
       return Vec3(v.p_goal_m.x(), v.p_goal_m.y(), TransportZ());
     case VrTaskPhase::kDownGoal:
       *carry = true;
-      *W_m = v.goal_has_yaw ? 0.003 : 0.006;
-      if (v.goal_has_yaw) *e_yaw_rad = WrapQuarter(v.goal_yaw_rad - v.cube_yaw_rad);
+      *W_m = v.goal_has_yaw ? stack_W : 0.006;
+      if (v.goal_has_yaw) {
+        *e_yaw_rad = WrapQuarter(v.goal_yaw_rad - v.cube_yaw_rad);
+        *yaw_tol_rad = yaw_tol(seen_.p_cube_m, seen_.p_goal_m);
+      }
       return Vec3(v.p_goal_m.x(), v.p_goal_m.y(), v.goal_floor_z_m + kCubeHalf_m + config_.place_gap_m);
     case VrTaskPhase::kRetreat:
       *W_m = 0.02;
       return Vec3(v.p_tcp_m.x(), v.p_tcp_m.y(), TransportZ());
     default:
-      *W_m = 0.01;
+      *W_m = kViaTolerance_m;
       return v.p_tcp_m;
   }
 }
@@ -187,9 +305,32 @@ void VrOperatorModel::StartSegment(double now_s, const Vec3& p_to_V, double yaw_
   seg_yaw1_ = yaw_to_rad;
   seg_t0_ = now_s;
   seg_T_ = std::max(T_s, 0.05);
+  seg_tau_ = 0;
+  pace_rate_ = 1;
+  pace_go_ = true;
+  // where the operator sees the gripper now (predicted over its delay) and where the hand asks it to go
+  seg_g0_ = seen_.p_tcp_m + subject_.visual_delay_s * tcp_velocity_m_s_;
+  seg_e_R_ = mapping_.alpha * mapping_.R_RobotVr * (seg_p1_ - seg_p0_);
 }
 
-void VrOperatorModel::PlanMove(double now_s, const Vec3& e_Robot_m, double e_yaw_rad, double W_m) {
+void VrOperatorModel::Pace(double now_s, double dt_s) {
+  // move and wait (Ferrell 1965) on the seen gripper, predicted over the visual delay from its
+  // seen motion (Miall et al. 1993): the lead of the hand's target over it
+  const Vec3 g_pred = seen_.p_tcp_m + subject_.visual_delay_s * tcp_velocity_m_s_;
+  const double s = MinimumJerk(Clamp(seg_tau_, 0.0, 1.0));
+  lead_m_ = (seg_g0_ + s * seg_e_R_ - g_pred).norm();
+  const double tol = subject_.lead_tolerance_m;
+  if (pace_go_ && lead_m_ > tol) {
+    pace_go_ = false;
+    pace_wait_since_s_ = now_s;
+    ++waits_;
+  } else if (!pace_go_ && (lead_m_ < 0.5 * tol || now_s - pace_wait_since_s_ > config_.max_wait_s)) {
+    pace_go_ = true;  // caught up (or the gripper does not come: go on)
+  }
+  pace_rate_ += ((pace_go_ ? 1.0 : 0.0) - pace_rate_) * (1.0 - std::exp(-dt_s / kPaceTau_s));
+}
+
+void VrOperatorModel::PlanMove(double now_s, const Vec3& e_Robot_m, double e_yaw_rad, double W_m, double yaw_tol_rad) {
   // the hand displacement the learned mapping needs (eq. 7 inverted)
   Vec3 e = e_Robot_m;
   Vec3 dp_V = mapping_.R_RobotVr.transpose() * e / mapping_.alpha;
@@ -212,27 +353,35 @@ void VrOperatorModel::PlanMove(double now_s, const Vec3& e_Robot_m, double e_yaw
   }
   const double D = std::max(e.norm(), 1e-4);
   double T = subject_.fitts_a_s + subject_.fitts_b_s_per_bit * std::log2(D / W_m + 1.0);  // Fitts (Shannon)
-  const double dyaw = e_yaw_rad / (mapping_.scale_rotation ? mapping_.alpha : 1.0);
-  T = std::max(T, subject_.fitts_a_s + subject_.fitts_b_s_per_bit * std::log2(std::abs(e_yaw_rad) / kYawTolerance_rad + 1.0));
-  StartSegment(now_s, p1, yaw_hand_rad_ + dyaw, T);
+  const double k_rot = mapping_.scale_rotation ? mapping_.alpha : 1.0;
+  const double dyaw = e_yaw_rad / k_rot;
+  if (e_yaw_rad != 0)
+    T = std::max(T, subject_.fitts_a_s + subject_.fitts_b_s_per_bit * std::log2(std::abs(e_yaw_rad) / yaw_tol_rad + 1.0));
+  // the hand lands with Fitts' endpoint spread: sd = W / 4.133 in the task (robot) space
+  Vec3 miss;
+  for (int i = 0; i < 3; ++i) miss[i] = noise_.Normal(0.0, W_m / kEffectiveWidthPerSd);
+  const Vec3 p1_landed = p1 + mapping_.R_RobotVr.transpose() * miss / mapping_.alpha;
+  const double yaw_miss = e_yaw_rad != 0 ? noise_.Normal(0.0, yaw_tol_rad / kEffectiveWidthPerSd) / k_rot : 0.0;
+  StartSegment(now_s, p1_landed, yaw_hand_rad_ + dyaw + yaw_miss, T);
   ++submovements_;
   mode_ = Mode::kSegment;
 }
 
 void VrOperatorModel::Think(double now_s) {
-  // the eyes: the noise-free view, and how fast the gripper moves
-  if (observer_->Observe(now_s, seen_)) {
-    if (seen_valid_ && now_s > t_last_seen_s_)
-      tcp_speed_m_s_ = (seen_.p_tcp_m - p_tcp_last_m_).norm() / (now_s - t_last_seen_s_);
-    seen_valid_ = true;
-    p_tcp_last_m_ = seen_.p_tcp_m;
-    t_last_seen_s_ = now_s;
-  }
+  // the eyes: the view visual_delay_s old, and how fast the gripper moved then
+  Look(now_s);
   if (button_down_ && now_s >= button_up_at_s_) button_down_ = false;
+  const double dt = last_think_s_ < 0 ? 0.0 : std::max(0.0, now_s - last_think_s_);
+  last_think_s_ = now_s;
 
-  // the hand's segment
+  // the hand's segment, its progress paced on the seen gripper while engaged
   if (mode_ == Mode::kSegment || mode_ == Mode::kClutchReturn) {
-    const double tau = (now_s - seg_t0_) / seg_T_;
+    if (mode_ == Mode::kSegment && config_.pace && seen_valid_)
+      Pace(now_s, dt);
+    else
+      pace_rate_ = 1;
+    seg_tau_ += pace_rate_ * dt / seg_T_;
+    const double tau = seg_tau_;
     const double s = MinimumJerk(Clamp(tau, 0.0, 1.0));
     p_hand_V_m_ = seg_p0_ + s * (seg_p1_ - seg_p0_);
     yaw_hand_rad_ = seg_yaw0_ + s * (seg_yaw1_ - seg_yaw0_);
@@ -303,18 +452,27 @@ void VrOperatorModel::Think(double now_s) {
       break;
   }
   bool carry = false;
-  double W = 0.01, e_yaw = 0;
-  const Vec3 target = PhaseTarget(&carry, &W, &e_yaw);
+  double W = kViaTolerance_m, e_yaw = 0, yaw_tol = kYawViaTolerance_rad;
+  const Vec3 target = PhaseTarget(&carry, &W, &e_yaw, &yaw_tol);
   const Vec3 point = carry ? noisy_.p_cube_m : noisy_.p_tcp_m;
   const Vec3 e = target - point;
-  if (e.norm() <= W && std::abs(e_yaw) <= kYawTolerance_rad) {
+  if (e.norm() <= W && std::abs(e_yaw) <= yaw_tol) {
     phase_ = static_cast<VrTaskPhase>(static_cast<int>(phase_) + 1);
     return;
   }
-  PlanMove(now_s, e, std::abs(e_yaw) > kYawTolerance_rad ? e_yaw : 0.0, W);
+  PlanMove(now_s, e, std::abs(e_yaw) > yaw_tol ? e_yaw : 0.0, W, yaw_tol);
 }
 
 DeviceStatus VrOperatorModel::Read(double now_s, OperatorFrame& out) {
+  // the Vive's tracking samples: the newest one at or before now (stamped with its instant)
+  if (config_.sample_rate_hz > 0) {
+    const double t_k = std::floor(now_s * config_.sample_rate_hz + 1e-9) / config_.sample_rate_hz;
+    if (have_sample_ && t_k <= last_frame_.stamp_s + 1e-12) {
+      out = last_frame_;
+      return DeviceStatus::kOk;
+    }
+    now_s = t_k;
+  }
   if (observer_) Think(now_s);
   // trigger travel
   const double dt = last_read_s_ < 0 ? 0.0 : std::max(0.0, now_s - last_read_s_);
@@ -338,6 +496,8 @@ DeviceStatus VrOperatorModel::Read(double now_s, OperatorFrame& out) {
   out.valid[static_cast<int>(Tracked::kLeftHand)] = true;
   out.buttons = button_down_ ? kButtonLeftMenu : 0u;
   out.trigger_right = trigger_;
+  last_frame_ = out;
+  have_sample_ = true;
   return DeviceStatus::kOk;
 }
 

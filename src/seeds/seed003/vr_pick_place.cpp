@@ -41,6 +41,7 @@ void ReadTeleopParams(YamlMap& root, VrTeleopConfig& c) {
     mp->Choice("orientation_mode", mode, {"compose", "seed_euler_add"});
     c.mapping.orientation_mode = mode == "seed_euler_add" ? vr::OrientationMode::kSeedEulerAdd : vr::OrientationMode::kCompose;
     ReadRotationRows(*mp, "R_hr", c.mapping.R_RobotVr);
+    mp->Number("gripper_point_m", c.gripper_point_m, 0, 1);
     mp->Finish();
   }
   if (auto f = root.Map("filter")) {
@@ -61,14 +62,17 @@ void ReadTeleopParams(YamlMap& root, VrTeleopConfig& c) {
   }
 }
 
-// config/seed003.yaml: the table as the defaults of vr_teleop
-void Seed003Defaults(VrTeleopConfig& c) {
+// config/seed003.yaml: the table as the defaults of vr_teleop (and the controllers' tracking rate)
+void Seed003Defaults(VrTeleopConfig& c, double* tracking_rate_hz = nullptr) {
   const std::string path = DataPath("config/seed003.yaml");
   YamlSource src{path, {}};
   const YAML::Node y = LoadYamlFile(path);
   YamlMap root(y, &src, "");
   if (auto op = root.Map("operator")) {
-    for (const char* k : {"device", "tracking_rate_hz", "right_controller", "left_controller", "clutch"}) op->Raw(k);
+    for (const char* k : {"device", "right_controller", "left_controller", "clutch"}) op->Raw(k);
+    double rate = 90;
+    op->Number("tracking_rate_hz", rate, 1, 2000);
+    if (tracking_rate_hz) *tracking_rate_hz = rate;
     ReadTeleopParams(*op, c);
     op->Finish();
   }
@@ -143,7 +147,9 @@ std::unique_ptr<OperatorDevice> MakeVrOperator(const OperatorContext& oc) {
   op.Number("grip_delay_s", sp.grip_delay_s, 0, 5);
   op.Number("tremor_hz", sp.tremor_hz, 0.1, 50);
   op.Number("tremor_amplitude_m", sp.tremor_amplitude_m, 0, 0.05);
-  op.Number("perception_sigma_m", sp.perception_sigma_m, 0, 0.05);
+  op.Number("perception_angle_rad", sp.perception_angle_rad, 1e-5, 0.1);
+  op.Number("visual_delay_s", sp.visual_delay_s, 0, 0.4);
+  op.Number("lead_tolerance_m", sp.lead_tolerance_m, 1e-3, 1);
   op.Number("reach_radius_m", sp.reach_radius_m, 0.05, 2);
   c.draw_subject = false;
   std::vector<double> start;
@@ -156,6 +162,11 @@ std::unique_ptr<OperatorDevice> MakeVrOperator(const OperatorContext& oc) {
   op.Number("place_gap_m", c.place_gap_m, 0, 0.1);
   op.Number("transport_height_m", c.transport_height_m, -1, 2);
   op.Number("release_at_fraction", c.release_at_fraction, -1, 1);
+  // the Vive's tracking rate from config/seed003.yaml unless the scenario sets one (0: every read)
+  VrTeleopConfig unused;
+  Seed003Defaults(unused, &c.sample_rate_hz);
+  op.Number("sample_rate_hz", c.sample_rate_hz, 0, 2000);
+  op.Bool("pace", c.pace);
   op.Finish();
   try {
     return std::make_unique<VrOperatorModel>(c);
@@ -164,31 +175,74 @@ std::unique_ptr<OperatorDevice> MakeVrOperator(const OperatorContext& oc) {
   }
 }
 
+// The experiment's cases: the seed's three tasks (section III, Fig. 3) and, on the same paired
+// trials, the factors the seed's method names: the tremor filter off (section III: "as the
+// trajectory of hand controller is filtered, the movement of the robot hand grip is smoother and
+// more stable", Figs. 4-6), alpha below and above 1 (eq. 7's text), eq. 7's printed additive Euler
+// form (on the task that turns the cube), and the operator without move and wait (the open-loop
+// hand, docs/SEED003.md). Each case is a task scenario with --set overrides.
+struct VrCase {
+  std::string id, task;
+  std::vector<std::string> sets;
+};
+
+const std::vector<VrCase>& VrPickPlaceCases() {
+  static const std::vector<VrCase> cases = {
+      {"a", "a", {}},
+      {"b", "b", {}},
+      {"c", "c", {}},
+      {"a-nofilter", "a", {"plugins.0.filter.window=1", "plugins.0.filter.trim=0"}},
+      {"b-nofilter", "b", {"plugins.0.filter.window=1", "plugins.0.filter.trim=0"}},
+      {"c-nofilter", "c", {"plugins.0.filter.window=1", "plugins.0.filter.trim=0"}},
+      {"a-alpha0.5", "a", {"plugins.0.mapping.alpha=0.5"}},
+      {"a-alpha2", "a", {"plugins.0.mapping.alpha=2"}},
+      {"c-euler", "c", {"plugins.0.mapping.orientation_mode=seed_euler_add"}},
+      {"a-open", "a", {"operator.pace=false"}},
+  };
+  return cases;
+}
+
+// the comparisons on paired trials (summary.json `paired`): task time, and the metrics each
+// factor is about (tracking error, smoothness of the gripper, final placement)
+std::vector<PairedComparison> VrPickPlacePaired() {
+  const std::string rms = "teleop.tracking_rms_m", acc = "teleop.gripper_accel_rms_m_s2";
+  return {{"b", "a", ""},           {"c", "a", ""},
+          {"a-nofilter", "a", ""},  {"a-nofilter", "a", rms}, {"a-nofilter", "a", acc},
+          {"b-nofilter", "b", ""},  {"b-nofilter", "b", acc},
+          {"c-nofilter", "c", ""},  {"c-nofilter", "c", acc}, {"c-nofilter", "c", "task.final_xy_error_m"},
+          {"a-alpha0.5", "a", ""},  {"a-alpha0.5", "a", rms}, {"a-alpha2", "a", ""}, {"a-alpha2", "a", rms},
+          {"c-euler", "c", ""},     {"c-euler", "c", "task.final_yaw_error_deg"},
+          {"a-open", "a", ""},      {"a-open", "a", rms}};
+}
+
 std::vector<ExperimentUnit> VrPickPlaceUnits(const ExperimentOptions& o, const Registry& registry) {
   std::vector<ExperimentUnit> units;
-  for (const std::string task : {"a", "b", "c"}) {
+  for (const VrCase& vc : VrPickPlaceCases()) {
     for (int s = 0; s < o.subjects; ++s) {
-      // a subject keeps its parameters over its trials and the tasks
+      // a subject keeps its parameters over its trials, the tasks and the cases
       const uint64_t subject_seed = Mix64(o.seed ^ HashName("vr-pick-place.subject")) + static_cast<uint64_t>(s);
       for (int t = 0; t < o.trials; ++t)
-        units.push_back({"task " + task + " subject " + std::to_string(s + 1) + " trial " + std::to_string(t + 1),
-                         [task, s, t, subject_seed, o, &registry](const UnitContext&) {
-                           const std::string file = DataPath("scenarios/vr_pick_place_" + task + ".yaml");
+        units.push_back({"case " + vc.id + " subject " + std::to_string(s + 1) + " trial " + std::to_string(t + 1),
+                         [vc, s, t, subject_seed, o, &registry](const UnitContext&) {
+                           const std::string file = DataPath("scenarios/vr_pick_place_" + vc.task + ".yaml");
                            TrialRecord r;
-                           r.case_id = task;
+                           r.case_id = vc.id;
                            r.subject = s;
                            r.subject_profile = "subject" + std::to_string(s + 1);
                            r.trial = t;
-                           r.seed = TrialSeed(o.seed, task, s, t);
-                           RunExperimentTrial(file, o,
-                                              {"seed=" + std::to_string(r.seed), "operator.subject=" + std::to_string(s),
-                                               "operator.subject_seed=" + std::to_string(subject_seed)},
-                                              registry, "task.task_time_s",
-                                              {"teleop.tracking_rms_m", "teleop.tracking_max_m", "teleop.clutches", "task.grasps",
-                                               "task.final_xy_error_m", "robot.max_speed_ratio"},
+                           // common random numbers: subject s's trial t draws the same in every case
+                           r.seed = PairedTrialSeed(o.seed, s, t);
+                           std::vector<std::string> sets = vc.sets;
+                           sets.push_back("seed=" + std::to_string(r.seed));
+                           sets.push_back("operator.subject=" + std::to_string(s));
+                           sets.push_back("operator.subject_seed=" + std::to_string(subject_seed));
+                           RunExperimentTrial(file, o, sets, registry, "task.task_time_s",
+                                              {"teleop.tracking_rms_m", "teleop.tracking_max_m", "teleop.gripper_accel_rms_m_s2",
+                                               "teleop.clutches", "task.grasps", "task.final_xy_error_m",
+                                               "task.final_yaw_error_deg", "robot.max_speed_ratio"},
                                               r);
                            char line[256];
-                           std::snprintf(line, sizeof line, "task %s subject %d trial %d: %s, %.2f s", task.c_str(), s + 1,
+                           std::snprintf(line, sizeof line, "case %s subject %d trial %d: %s, %.2f s", vc.id.c_str(), s + 1,
                                          t + 1, r.success ? "success" : r.failure.c_str(), r.time_s);
                            UnitResult out;
                            out.log.push_back(line);
@@ -211,6 +265,7 @@ void RegisterVrPickPlace(Registry& registry) {
   info.name = "vr-pick-place";
   info.summary = "seed 003: VR teleoperation of the UR5, pick and place tasks a, b, c";
   info.units = VrPickPlaceUnits;
+  info.paired = VrPickPlacePaired();
   registry.AddExperiment(std::move(info), origin);
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 namespace teletwin {
 
@@ -11,6 +13,9 @@ VrTeleop::VrTeleop(std::string name, VrTeleopConfig config, OperatorDevice* devi
   move.speed_m_s = config_.tool_speed_m_s;
   move.accel_m_s2 = config_.tool_accel_m_s2;
   move.stream = true;
+  if (!(config_.gripper_point_m >= 0 && config_.gripper_point_m <= 1))
+    throw std::invalid_argument("VrTeleopConfig.gripper_point_m = " + std::to_string(config_.gripper_point_m) + ": must be in [0, 1] m");
+  X_FlangeGripper_.translation() = Vec3(0, 0, config_.gripper_point_m);
   hand_path_.reserve(config_.path_capacity);
   gripper_path_.reserve(config_.path_capacity);
   path_t_.reserve(config_.path_capacity);
@@ -32,12 +37,6 @@ PluginStatus VrTeleop::Update(TickContext& ctx) {
     port_->Send(now, Hold{});
     return PluginStatus::kContinue;
   }
-  const Pose& X_Vh = frame_.Point(Tracked::kRightHand);
-  sample.p_Vr_hand_m = X_Vh.translation();
-  sample.q_Vr_hand = Quat(X_Vh.linear());
-  sample.left_button = (frame_.buttons & kButtonLeftMenu) != 0;
-  sample.right_trigger = frame_.trigger_right;
-
   // the gripper as the robot reports it (FK of the measured joints, like the UR's actual TCP pose)
   const JointState& state = port_->State();  // taken in by the loop's Read this cycle
   if (state.safety_stop) {
@@ -45,45 +44,75 @@ PluginStatus VrTeleop::Update(TickContext& ctx) {
     return PluginStatus::kSafetyStop;
   }
   if (!state.valid || state.q_rad.size() != 6) return PluginStatus::kContinue;  // no state yet over the link
-  const Pose X_Rg = vr::UrForwardKinematics(state.q_rad, config_.dh);
+  // p_g of eq. 7: the gripper point, not the flange
+  const Pose X_Rg = vr::UrForwardKinematics(state.q_rad, config_.dh) * X_FlangeGripper_;
 
-  const vr::PoseDeltaCommand cmd = mapping_.Update(sample, X_Rg);
-  if (cmd.engage_changed) {
-    if (cmd.engaged) {
-      ++engages_;
-      if (events_) events_->Add(now, "teleop_engaged", name_, "clutch pressed: start poses recorded");
-    } else {
-      port_->Send(now, Hold{});
-      if (events_) events_->Add(now, "teleop_released", name_, "clutch pressed: robot holds");
+  // a new sample of the controllers: filter, map, send (the filter runs at the device's rate)
+  const bool fresh = !have_stamp_ || frame_.stamp_s > last_stamp_s_;
+  if (fresh) {
+    have_stamp_ = true;
+    last_stamp_s_ = frame_.stamp_s;
+    ++samples_;
+    const Pose& X_Vh = frame_.Point(Tracked::kRightHand);
+    sample.p_Vr_hand_m = X_Vh.translation();
+    sample.q_Vr_hand = Quat(X_Vh.linear());
+    sample.left_button = (frame_.buttons & kButtonLeftMenu) != 0;
+    sample.right_trigger = frame_.trigger_right;
+    cmd_ = mapping_.Update(sample, X_Rg);
+    if (cmd_.engage_changed) {
+      if (cmd_.engaged) {
+        ++engages_;
+        if (events_) events_->Add(now, "teleop_engaged", name_, "clutch pressed: start poses recorded");
+      } else {
+        port_->Send(now, Hold{});
+        if (events_) events_->Add(now, "teleop_released", name_, "clutch pressed: robot holds");
+      }
+    }
+    if (cmd_.engaged) {
+      std::get<LinearMove>(move_).X_BaseFlange = cmd_.X_Robot_gripper_target * X_FlangeGripper_.inverse();
+      port_->Send(now, move_);
     }
   }
+  const vr::PoseDeltaCommand& cmd = cmd_;
+  if (!cmd.engaged) g_chain_ = 0;
   if (cmd.engaged) {
-    std::get<LinearMove>(move_).X_BaseFlange = cmd.X_Robot_gripper_target;
-    port_->Send(now, move_);
-    // tracking: the mapped (filtered) hand against the measured gripper
+    // tracking, every cycle: the mapped (filtered) hand against the measured gripper point
     const Vec3 p_target = cmd.X_Robot_gripper_target.translation();
     const double e = (p_target - X_Rg.translation()).norm();
     track_sum_sq_ += e * e;
     track_max_m_ = std::max(track_max_m_, e);
     ++track_n_;
+    const Vec3& g = X_Rg.translation();
+    if (g_chain_ == 2) {
+      const double dt = config_.period_s;
+      acc_sum_sq_ += ((g - 2.0 * g_prev_[1] + g_prev_[0]) / (dt * dt)).squaredNorm();
+      ++acc_n_;
+    }
+    g_prev_[0] = g_prev_[1];
+    g_prev_[1] = g;
+    g_chain_ = std::min(g_chain_ + 1, 2);
     if (hand_path_.size() < hand_path_.capacity()) {
       hand_path_.push_back(p_target);
       gripper_path_.push_back(X_Rg.translation());
       path_t_.push_back(now);
     }
   }
+  if (!fresh) return PluginStatus::kContinue;
   if (cmd.gripper_changed) port_->SendGripper(now, cmd.gripper_closed ? 0.0 : config_.gripper_open_m);
   return PluginStatus::kContinue;
 }
 
 double VrTeleop::TrackingRms_m() const { return track_n_ ? std::sqrt(track_sum_sq_ / track_n_) : 0.0; }
+double VrTeleop::GripperAccelRms_m_s2() const { return acc_n_ ? std::sqrt(acc_sum_sq_ / acc_n_) : 0.0; }
 
 void VrTeleop::ReportMetrics(std::map<std::string, double>& metrics) const {
   metrics[name_ + ".tracking_rms_m"] = TrackingRms_m();
   metrics[name_ + ".tracking_max_m"] = track_max_m_;
+  metrics[name_ + ".gripper_accel_rms_m_s2"] = GripperAccelRms_m_s2();
   metrics[name_ + ".engagements"] = engages_;
   metrics[name_ + ".clutches"] = engages_ > 0 ? engages_ - 1 : 0;  // re-engagements after the first
   metrics[name_ + ".device_faults"] = device_faults_;
+  metrics[name_ + ".samples"] = static_cast<double>(samples_);
 }
 
 void VrTeleop::DeclareFeedback(OperatorFeedback& fb) {

@@ -1,12 +1,17 @@
 #pragma once
 // Seed 003's teleoperation loop on the twin, one robot cycle (8 ms) at a time: read the operator
-// device (right controller pose, left controller clutch button kButtonLeftMenu, right trigger),
-// tremor-filter and map it by eq. 7 (vr::PoseDeltaMapping: PoseMedianFilter, clutch, alpha,
-// orientation mode), stream the target to the robot end as a LinearMove with the URScript movel's
-// v and a (the UR controller emulation at the robot end runs the seed's movel per cycle, behind
-// the link, as a real UR controller would) and open/close the gripper on the trigger. While engaged it records the
-// mapped (filtered) hand path and the measured flange path; the tracking error is the distance
-// between the two at the same instant (RMS and max), as in the seed's Figs. 4-6.
+// device (right controller pose, left controller clutch button kButtonLeftMenu, right trigger);
+// for every new sample of the device (a new stamp: the Vive tracks at 90 Hz, so some 8 ms cycles
+// bring none) tremor-filter and map it by eq. 7 (vr::PoseDeltaMapping: PoseMedianFilter, clutch,
+// alpha, orientation mode), and stream the target to the robot end as a LinearMove with the
+// URScript movel's v and a (the UR controller emulation at the robot end runs the seed's movel per
+// cycle, behind the link, as a real UR controller would); open/close the gripper on the trigger.
+// Eq. 7 acts on the gripper point p_g (section II.B: "position of the gripper"), gripper_point_m
+// along the flange z axis (the tcp between the finger pads): the measured p_g is the flange pose
+// of the reported joints times that offset, and the flange target sent to movel is the mapped
+// gripper target times its inverse. While engaged it records the mapped (filtered) hand path and
+// the measured gripper path; the tracking error is the distance between the two at the same
+// instant, every robot cycle (RMS and max), as in the seed's Figs. 4-6.
 
 #include <memory>
 #include <vector>
@@ -27,6 +32,7 @@ struct VrTeleopConfig {
   double tool_speed_m_s = 0.25;          // v of each movel (URScript default)
   double tool_accel_m_s2 = 1.2;          // a of each movel (URScript default)
   vr::UrDh dh{};                         // the arm's kinematics, for the flange pose of the reported joints
+  double gripper_point_m = 0.122;         // p_g of eq. 7: the gripper point along flange z [m] (config/seed003.yaml)
   double gripper_open_m = 0.0425;        // finger target when open [m]; 0 is closed
   size_t path_capacity = 0;              // recorded samples (reserved at construction)
 };
@@ -44,13 +50,17 @@ class VrTeleop : public Plugin, public OverlaySource, public FeedbackSource {
   std::string StatusReason() const override { return reason_; }
 
   // the recorded paths while engaged, in the robot base frame [m]: the mapped filtered hand
-  // (the target of eq. 7) and the measured flange, sample by sample
+  // (the target of eq. 7) and the measured gripper point p_g, sample by sample
   const std::vector<Vec3>& HandPath() const { return hand_path_; }
   const std::vector<Vec3>& GripperPath() const { return gripper_path_; }
   const std::vector<double>& PathTimes() const { return path_t_; }
   double TrackingRms_m() const;
   double TrackingMax_m() const { return track_max_m_; }
+  // RMS acceleration of the measured gripper point while engaged [m/s^2]: the second difference
+  // of its path over the robot cycles (the seed's "smoother and more stable" gripper, Figs. 4-6)
+  double GripperAccelRms_m_s2() const;
   int Clutches() const { return engages_; }
+  long Samples() const { return samples_; }  // device samples filtered and mapped
   const vr::PoseDeltaMapping& Mapping() const { return mapping_; }
   // the mapping as the operator has learned it in practice (channels "mapping.*": alpha,
   // scale_rotation, R_hr row-major), the knowledge an operator brings to the task
@@ -71,6 +81,16 @@ class VrTeleop : public Plugin, public OverlaySource, public FeedbackSource {
   vr::PoseDeltaMapping mapping_;
   OperatorFrame frame_;
   JointState state_;
+  Pose X_FlangeGripper_ = Pose::Identity();
+  vr::PoseDeltaCommand cmd_;     // the last sample's command
+  double last_stamp_s_ = 0;
+  bool have_stamp_ = false;
+  long samples_ = 0;
+  // smoothness of the measured gripper path: its acceleration by second differences per cycle
+  Vec3 g_prev_[2] = {Vec3::Zero(), Vec3::Zero()};
+  int g_chain_ = 0;  // consecutive engaged cycles recorded (up to 2)
+  double acc_sum_sq_ = 0;
+  long acc_n_ = 0;
   std::vector<Vec3> hand_path_, gripper_path_;
   std::vector<double> path_t_;
   double track_sum_sq_ = 0, track_max_m_ = 0;
