@@ -139,8 +139,11 @@ TEST(SteadyState, SeedPluginsAllocateNothingButEvents) {
   {
     Trial trial(LoadScenario(DataPath("scenarios/vr_pick_place_a.yaml")));
     for (int i = 0; i < 3000; ++i) trial.Loop().Step();
+    // the window (3-7 s) holds the grasp, whose event builds its strings (see below)
+    const size_t events_before = trial.Events().Total();
     const Allocations a = AllocationsOverTicks(trial, 4000, "vr_pick_place_a");
-    EXPECT_EQ(a.new_calls, 0) << "vr_pick_place_a";
+    const long events = static_cast<long>(trial.Events().Total() - events_before);
+    EXPECT_LE(a.new_calls, 4 * events) << "vr_pick_place_a: " << a.new_calls << " allocations for " << events << " events";
     EXPECT_EQ(a.malloc_calls, 0) << "vr_pick_place_a";
   }
   // seed 000's VMS: the simulated human plans its reaches with containers (it stands in for a
