@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "robots/ur5/ur5_ik.h"
@@ -125,31 +126,29 @@ TEST(UrController, MovelOnTheTwinIsStraightAndWithinSpeedLimits) {
   EXPECT_LE(ur.MaxCommandedSpeedRatio(), 1.0 + 1e-9);
 }
 
+// a trial of vr_teleop alone, driven by a scripted controller at [0, 1.1, 0.3] (VR frame): engaged
+// at 0.3 s, then keyframes `moves` (YAML list items), for duration_s; `mapping` is vr_teleop's
+std::unique_ptr<Trial> ScriptedTeleopTrial(const std::string& name, double duration_s, const std::string& moves,
+                                           const std::string& mapping) {
+  const std::string yaml = "robot: ur5\nscene: models/scenes/ur5_pick_place_a.xml\nduration_s: " + std::to_string(duration_s) +
+                           "\nexpect_termination: duration\noperator:\n  model: scripted\n  keyframes:\n"
+                           "    - {t: 0, right_hand: [0, 1.1, 0.3]}\n"
+                           "    - {t: 0.3, right_hand: [0, 1.1, 0.3], buttons: [left_menu]}\n"
+                           "    - {t: 0.5, right_hand: [0, 1.1, 0.3]}\n" +
+                           moves + "plugins:\n  - type: vr_teleop\n    name: teleop\n    mapping: " + mapping + "\n";
+  const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / ("vr_" + name);
+  fs::create_directories(dir);
+  std::ofstream(dir / (name + ".yaml")) << yaml;
+  return std::make_unique<Trial>(LoadScenario((dir / (name + ".yaml")).string()));
+}
+
 // eq. 7 with alpha 1 on the twin: a scripted controller moves 10 cm; the gripper moves R_hr * 10 cm
 TEST(VrTeleop, AlphaOneGripperFollowsControllerDisplacement) {
-  const std::string yaml = R"(robot: ur5
-scene: models/scenes/ur5_pick_place_a.yaml
-duration_s: 5
-expect_termination: duration
-operator:
-  model: scripted
-  keyframes:
-    - {t: 0, right_hand: [0, 1.1, 0.3]}
-    - {t: 0.3, right_hand: [0, 1.1, 0.3], buttons: [left_menu]}
-    - {t: 0.5, right_hand: [0, 1.1, 0.3]}
-    - {t: 2.0, right_hand: [0.1, 1.05, 0.25]}
-    - {t: 5.0, right_hand: [0.1, 1.05, 0.25]}
-plugins:
-  - type: vr_teleop
-    name: teleop
-    mapping: {alpha: 1}
-)";
-  const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "vr_alpha1";
-  fs::create_directories(dir);
-  std::string text = yaml;
-  text.replace(text.find("ur5_pick_place_a.yaml"), 21, "ur5_pick_place_a.xml");
-  std::ofstream(dir / "alpha1.yaml") << text;
-  Trial t(LoadScenario((dir / "alpha1.yaml").string()));
+  auto trial = ScriptedTeleopTrial("alpha1", 5,
+                                   "    - {t: 2.0, right_hand: [0.1, 1.05, 0.25]}\n"
+                                   "    - {t: 5.0, right_hand: [0.1, 1.05, 0.25]}\n",
+                                   "{alpha: 1}");
+  Trial& t = *trial;
   JointState s;
   t.Twin().Read(0, s);
   const Vec3 p0 = vr::UrForwardKinematics(s.q_rad).translation();
@@ -264,26 +263,11 @@ TEST(VrPickPlaceExperiment, NamesTheSeedsComparisons) {
 // eq. 7 on p_g: turning the controller 20 deg about a horizontal axis turns the gripper about its
 // own point (the tcp 122 mm below the flange): p_g stays, the flange swings by 2 * 0.122 * sin(10 deg)
 TEST(VrTeleop, RotationTurnsTheGripperAboutItsPoint) {
-  const std::string yaml = R"(robot: ur5
-scene: models/scenes/ur5_pick_place_a.xml
-duration_s: 4
-expect_termination: duration
-operator:
-  model: scripted
-  keyframes:
-    - {t: 0, right_hand: [0, 1.1, 0.3]}
-    - {t: 0.3, right_hand: [0, 1.1, 0.3], buttons: [left_menu]}
-    - {t: 0.5, right_hand: [0, 1.1, 0.3]}
-    - {t: 2.0, right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}
-    - {t: 4.0, right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}
-plugins:
-  - type: vr_teleop
-    name: teleop
-)";
-  const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / "vr_pg";
-  fs::create_directories(dir);
-  std::ofstream(dir / "pg.yaml") << yaml;
-  Trial t(LoadScenario((dir / "pg.yaml").string()));
+  auto trial = ScriptedTeleopTrial("pg", 4,
+                                   "    - {t: 2.0, right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}\n"
+                                   "    - {t: 4.0, right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}\n",
+                                   "{alpha: 1}");
+  Trial& t = *trial;
   Pose tcp;
   tcp.setIdentity();
   tcp.translation() = Vec3(0, 0, 0.122);
