@@ -52,6 +52,26 @@ TEST(ExperimentTables, PairedDifferenceMatchesAHandComputation) {
   EXPECT_TRUE(std::isnan(one.ci95_lo_s));
 }
 
+TEST(ExperimentTables, PairedMetricCountsEveryTrialThatReportsIt) {
+  // a metric's comparison pairs trials whether or not they succeeded, and leaves out those that
+  // do not report it: differences 0.5, 1.5 (the failed pair counts, the one without the metric not)
+  auto with = [](TrialRecord r, double v) {
+    r.metrics["teleop.tracking_rms_m"] = v;
+    return r;
+  };
+  std::vector<TrialRecord> r = {with(Rec("b", 0, 0, true, 10), 1.0), with(Rec("b", 0, 1, false, 0), 2.0), Rec("b", 1, 0, true, 9),
+                                with(Rec("a", 0, 0, true, 12), 1.5), with(Rec("a", 0, 1, true, 13), 3.5),
+                                with(Rec("a", 1, 0, true, 11), 7.0)};
+  const PairedDifference p = ComparePaired(r, {"a", "b", "teleop.tracking_rms_m"});
+  EXPECT_EQ(p.n, 2);
+  EXPECT_DOUBLE_EQ(p.mean_diff_s, 1.0);
+  // sd = sqrt(0.5), half width = t(1) x sd / sqrt(2) = 12.706 x 0.5
+  EXPECT_NEAR(p.ci95_hi_s - 1.0, 12.706 * 0.5, 1e-12);
+  // the time comparison of the same records: the pairs where both succeeded, (0, 0) and (1, 0): 2 and 2
+  EXPECT_EQ(ComparePaired(r, {"a", "b"}).n, 2);
+  EXPECT_DOUBLE_EQ(ComparePaired(r, {"a", "b"}).mean_diff_s, 2.0);
+}
+
 TEST(ExperimentTables, PairedSeedsAreTheSameInEveryCaseAndDifferBetweenTrials) {
   EXPECT_EQ(PairedTrialSeed(7, 2, 3), PairedTrialSeed(7, 2, 3));
   EXPECT_NE(PairedTrialSeed(7, 2, 3), PairedTrialSeed(7, 2, 4));
