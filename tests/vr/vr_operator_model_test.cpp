@@ -117,6 +117,7 @@ struct RateLimitedRobot : VrTaskObserver {
   double v_max_m_s = 0.25;
   Vec3 gripper = Vec3(0.4, 0.0, 0.3);
   Vec3 cube = Vec3(0.4, 0.2, 0.025);
+  bool side_camera = false;  // a second camera at the side (as the scenes): depth from both
   bool Observe(double, VrTaskView& view) override {
     view = VrTaskView{};
     view.p_cube_m = cube;
@@ -127,6 +128,11 @@ struct RateLimitedRobot : VrTaskObserver {
     view.cameras = 1;
     view.p_camera0_m = Vec3(0.4, 0, 1.5);
     view.camera0_axis = -Vec3::UnitZ();
+    if (side_camera) {
+      view.cameras = 2;
+      view.p_camera1_m = Vec3(0.4, -1.5, 0.1);
+      view.camera1_axis = Vec3::UnitY();
+    }
     return true;
   }
 };
@@ -202,6 +208,60 @@ TEST(VrOperator, MoveAndWaitKeepsTheTargetNearTheSeenGripper) {
   EXPECT_LT(paced.rms_m, 0.5 * open.rms_m);
   // the paced hand is not slowed to nothing: the reach is still under way after 4 s
   EXPECT_GT(paced.peak_target_speed_m_s, 0.25);
+}
+
+TEST(VrOperator, StrokesLandWithFittsEffectiveWidth) {
+  // seeded randomized: with near-perfect eyes (two cameras: a single one would leave the depth to
+  // a 10 % guess), no tremor and a robot that follows at once, the
+  // first stroke (to the via point above the cube, tolerance W = 10 mm) lands off the point it
+  // aimed at by the motor spread alone, sd W / 4.133 = 2.42 mm per axis (Fitts' effective width)
+  const int kTrials = 300;
+  const double W = 0.01, sd_expected = W / 4.133;
+  Vec3 sum = Vec3::Zero(), sum_sq = Vec3::Zero();
+  int n = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    VrOperatorConfig c = TestOperator(false);
+    c.trial_seed = 1000 + static_cast<uint64_t>(trial);
+    c.subject_params.perception_angle_rad = 1e-5;  // 15 um at 1.5 m
+    VrOperatorModel op(c);
+    RateLimitedRobot robot;
+    robot.v_max_m_s = 1e3;
+    robot.side_camera = true;
+    VrMappingKnowledge k;
+    k.R_RobotVr = VrToRobot();
+    op.Attach(&robot, k);
+    const Vec3 g_start = robot.gripper, aim = robot.cube + Vec3(0, 0, c.approach_height_m);
+    Vec3 h0 = Vec3::Zero(), last = Vec3::Zero();
+    bool engaged = false, moved = false, was_down = false;
+    for (int i = 0; i < 400; ++i) {  // 400 samples at 90 Hz: 4.4 s
+      OperatorFrame f;
+      op.Read(i / 90.0, f);
+      const Vec3 h = f.X_Tracker_point[static_cast<int>(Tracked::kRightHand)].translation();
+      const bool down = (f.buttons & kButtonLeftMenu) != 0;
+      if (down && !was_down) {
+        engaged = !engaged;
+        h0 = h;
+      }
+      was_down = down;
+      ASSERT_EQ(op.Clutches(), 0);  // the stroke fits the reach
+      if (engaged) robot.gripper = g_start + VrToRobot() * (h - h0);
+      if (engaged && i > 0 && (h - last).norm() > 1e-9) moved = true;
+      if (moved && (h - last).norm() == 0.0) {  // the stroke has ended
+        const Vec3 miss = robot.gripper - aim;
+        sum += miss;
+        sum_sq += miss.cwiseAbs2();
+        ++n;
+        break;
+      }
+      last = h;
+    }
+  }
+  ASSERT_GT(n, kTrials * 9 / 10);
+  for (int a = 0; a < 3; ++a) {
+    const double mean = sum[a] / n, sd = std::sqrt(sum_sq[a] / n - mean * mean);
+    EXPECT_NEAR(mean, 0.0, 4 * sd_expected / std::sqrt(n)) << "axis " << a;
+    EXPECT_NEAR(sd / sd_expected, 1.0, 0.15) << "axis " << a;  // sd of an sd from 300 draws: ~4 %
+  }
 }
 
 TEST(VrOperator, SamplesAtTheViveRate) {
