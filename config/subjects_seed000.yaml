@@ -9,11 +9,19 @@
 #   perception_noise_m   judging a 3-D position on a monoscopic display, a few mm to 1 cm
 #   gesture_time_s       closing a hand ~0.15-0.3 s
 #   correction_gain      fraction of a seen error a corrective submovement removes (intermittent control)
-#   view_adjust_s        moving the head to see past drawn obstacles (section 4.2.2's explanation)
+#   view_adjust_s        one head movement (eq. 3.2) to see past drawn obstacles, paid each time the
+#                        tip or the ball is hidden (section 4.2.2's explanation); a head-and-eye
+#                        reorientation plus re-fixation, ~0.5-1.5 s (chosen)
 #   key_press_s          finding and pressing a key (keystroke-level model: 0.2 s, K = 0.12-0.28 s)
 #   key_release_lag_s    simple reaction to "there" ~0.2 s
 #   release_anticipation how much of the coasting distance the subject anticipates
 #   teach_box_overhead_s enable switch + axis key on the pendant (section 4.2.2 "multiple keys")
+#   endpoint_sd_m,       signal-dependent endpoint noise of a reach (Harris & Wolpert 1998):
+#   endpoint_sd_per_speed_s  sd along the reach = a + b * D / T (Schmidt et al. 1979's effective
+#                        width grows linearly with the mean speed), across it half of that (van Beers,
+#                        Haggard & Wolpert 2004); a 30 cm reach in 0.8 s ends with sd ~ 1 cm along it,
+#                        within the 0.5-1.5 cm reported for 3-D reaches without sight of the hand
+#                        (chosen in that range, not fitted)
 #   obstacle_margin_m    height a subject plans to keep the tip above an obstacle (judged by eye;
 #                        the fingers hang 12 mm below the tcp, a novice cuts it finer)
 # All subjects had teach-box and keyboard experience (Table 4.2), so both profiles share the jog
@@ -34,6 +42,8 @@ profiles:
     release_anticipation: [0.6, 0.1]
     teach_box_overhead_s: [0.45, 0.08]
     obstacle_margin_m: [0.05, 0.015]
+    endpoint_sd_m: [0.002, 0.0005]
+    endpoint_sd_per_speed_s: [0.022, 0.004]
   experienced:
     reaction_time_s: [0.24, 0.02]
     fitts_a_s: [0.25, 0.04]
@@ -49,6 +59,15 @@ profiles:
     release_anticipation: [0.6, 0.1]
     teach_box_overhead_s: [0.45, 0.08]
     obstacle_margin_m: [0.07, 0.01]
+    endpoint_sd_m: [0.002, 0.0005]
+    endpoint_sd_per_speed_s: [0.018, 0.003]
+# What a subject learns from a collision (the experiment repeats a case until --trials successes,
+# docs/SEED000.md D18): rule none (every attempt plans with the drawn margin) or margin_step (each
+# collision so far in this case adds margin_per_failure_m above the obstacles). Chosen, not from the
+# thesis; docs/SEED000.md compares both with Tables 4.3-4.5.
+learning:
+  rule: margin_step
+  margin_per_failure_m: 0.01
 # Table 4.2
 subjects:
   - {id: A, profile: novice, gender: male, age: 23, hand: right, vms_experience: false, teach_box_experience: true, keyboard_experience: true}

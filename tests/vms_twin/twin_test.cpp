@@ -80,6 +80,7 @@ FollowResult RunFollow(double delay_s, double jitter_s, bool streaming = false) 
   SubjectsFile subjects = LoadSubjects("config/subjects_seed000.yaml");
   vms::VmsHumanOperator human(task, SubjectParams(subjects, 2, 1), 11);
   vms::VmsPluginConfig c;
+  c.feedback = vms::VmsFeedback::kResync;  // the scenarios' form (docs D15): this test measures the twin's lag
   RobotView view(m);
   VecX q0, qd0;
   view.ReadJoints(d, q0, qd0);
@@ -341,6 +342,8 @@ TEST(VmsPlugin, TheMasterIsReseededOnTheFedBackThetaWhenTheRobotDoesNotFollow) {
   VecX q0, qd0;
   view.ReadJoints(d.get(), q0, qd0);
   vms::VmsPluginConfig c;  // resync 5 deg outside the command envelope of the last 0.5 s
+  c.feedback = vms::VmsFeedback::kResync;
+  c.rotation_follows_view = false;  // eq. 3.1 with the identity rotation: the tracker offset below
   vms::VirtualRobotKinematics k(model.get());
   // the tracker position that maps onto the tip (inverse of eq. 3.1 with the default calibration)
   const Vec3 tip_tracker = c.p_Tracker_hand_init_m[1] + (k.TcpWorld() - c.p_World_hand_init_m[1]) / c.hand_scale;
@@ -405,6 +408,8 @@ TEST(VmsPlugin, EveryMasterEventKindReachesTheTrialEvents) {
   VecX q0, qd0;
   view.ReadJoints(d.get(), q0, qd0);
   vms::VmsPluginConfig c;
+  c.feedback = vms::VmsFeedback::kResync;
+  c.rotation_follows_view = false;  // eq. 3.1 with the identity rotation: the tracker offset below
   c.vms.limits = view.Info().limits;
   vms::VirtualRobotKinematics k(model.get());
   const Vec3 tip_tracker = c.p_Tracker_hand_init_m[1] + (k.TcpWorld() - c.p_World_hand_init_m[1]) / c.hand_scale;

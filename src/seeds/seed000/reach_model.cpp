@@ -113,4 +113,42 @@ std::vector<Vec3> JogPath(const Vec3& from, const Vec3& to, std::span<const Obst
   return path;
 }
 
+std::vector<Vec3> BallSightPoints(const Vec3& eye_m, const Vec3& center_m, double radius_m) {
+  const Vec3 los = center_m - eye_m;
+  if (los.norm() < 1e-9) return {center_m};
+  const Vec3 d = los.normalized();
+  // two directions across the line of sight: "up" on the screen (world z made orthogonal) and right
+  Vec3 up = Vec3::UnitZ() - Vec3::UnitZ().dot(d) * d;
+  if (up.norm() < 1e-6) up = Vec3::UnitX() - Vec3::UnitX().dot(d) * d;
+  up.normalize();
+  const Vec3 right = d.cross(up);
+  return {center_m, center_m + radius_m * up, center_m - radius_m * up, center_m + radius_m * right,
+          center_m - radius_m * right};
+}
+
+double VisibleFraction(const Vec3& eye_m, std::span<const Vec3> points_m, std::span<const ObstacleBox> boxes) {
+  if (points_m.empty()) return 1.0;
+  int seen = 0;
+  for (const Vec3& p : points_m) {
+    bool blocked = false;
+    for (const ObstacleBox& b : boxes) blocked = blocked || SegmentHitsBox(eye_m, p, b, 0.0);
+    seen += !blocked;
+  }
+  return static_cast<double>(seen) / static_cast<double>(points_m.size());
+}
+
+Vec3 EndpointError(const Vec3& delta_m, double duration_s, double a_m, double b_s, double cross_ratio, Rng& rng) {
+  const double dist = delta_m.norm();
+  // three draws always, so the stream position does not depend on the movement
+  const double z0 = rng.Normal(), z1 = rng.Normal(), z2 = rng.Normal();
+  if (dist < 1e-9) return Vec3::Zero();
+  const double sd = a_m + b_s * dist / std::max(duration_s, 1e-3);
+  const Vec3 u = delta_m / dist;
+  Vec3 v = u.cross(Vec3::UnitZ());
+  if (v.norm() < 1e-6) v = u.cross(Vec3::UnitX());
+  v.normalize();
+  const Vec3 w = u.cross(v);
+  return sd * (z0 * u + cross_ratio * (z1 * v + z2 * w));
+}
+
 }  // namespace teletwin::vms

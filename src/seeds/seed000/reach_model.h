@@ -58,4 +58,22 @@ std::vector<Vec3> JogPath(const Vec3& from, const Vec3& to, std::span<const Obst
 // true when the segment a-b comes within c (per axis) of the box
 bool SegmentHitsBox(const Vec3& a, const Vec3& b, const ObstacleBox& box, double c);
 
+// --- what the operator's eye sees (section 4.2.2: drawn obstacles block the sight) ---
+
+// sample points of a ball as seen from the eye: its centre and the 4 points on its rim across the
+// line of sight (radius r, m); a person judges a ball hidden when most of these are
+std::vector<Vec3> BallSightPoints(const Vec3& eye_m, const Vec3& center_m, double radius_m);
+// fraction (0..1) of the points whose line of sight from the eye passes no drawn box (the segment
+// eye-point against each box, no margin); 1 for no points
+double VisibleFraction(const Vec3& eye_m, std::span<const Vec3> points_m, std::span<const ObstacleBox> boxes);
+
+// --- signal-dependent endpoint noise of a reach (Harris & Wolpert 1998; Schmidt et al. 1979) ---
+
+// endpoint error (m) of a reach by `delta_m` in `duration_s`: Gaussian, standard deviation
+// sd_along = a + b * |delta| / duration (Schmidt's law: the effective target width grows linearly
+// with the mean speed, which is what signal-dependent motor noise predicts) along the movement
+// and cross_ratio * sd_along across it (van Beers, Haggard & Wolpert 2004: endpoint ellipses are
+// elongated along the movement); zero for a zero move
+Vec3 EndpointError(const Vec3& delta_m, double duration_s, double a_m, double b_s, double cross_ratio, Rng& rng);
+
 }  // namespace teletwin::vms

@@ -9,7 +9,8 @@ const std::vector<std::string>& HumanParamNames() {
   static const std::vector<std::string> names = {
       "reaction_time_s",  "fitts_a_s",       "fitts_b_s_per_bit", "tremor_amplitude_m",   "tremor_frequency_hz",
       "perception_noise_m", "gesture_time_s", "correction_gain",   "view_adjust_s",        "key_press_s",
-      "key_release_lag_s", "release_anticipation", "teach_box_overhead_s", "obstacle_margin_m"};
+      "key_release_lag_s", "release_anticipation", "teach_box_overhead_s", "obstacle_margin_m",
+      "endpoint_sd_m", "endpoint_sd_per_speed_s"};
   return names;
 }
 
@@ -28,6 +29,8 @@ double& HumanParam(HumanParams& p, const std::string& name) {
   if (name == "release_anticipation") return p.release_anticipation;
   if (name == "teach_box_overhead_s") return p.teach_box_overhead_s;
   if (name == "obstacle_margin_m") return p.obstacle_margin_m;
+  if (name == "endpoint_sd_m") return p.endpoint_sd_m;
+  if (name == "endpoint_sd_per_speed_s") return p.endpoint_sd_per_speed_s;
   throw std::invalid_argument("unknown subject parameter '" + name + "'");
 }
 

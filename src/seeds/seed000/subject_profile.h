@@ -22,12 +22,14 @@ struct HumanParams {
   double perception_noise_m = 0.004;     // error of a position read off the display / the scene, rms per axis
   double gesture_time_s = 0.20;          // time to close or open the fingers
   double correction_gain = 0.8;          // fraction of a perceived error a corrective movement removes
-  double view_adjust_s = 0.8;            // head motion to see past drawn obstacles before a grasp (near site)
+  double view_adjust_s = 0.8;            // one head movement to see past drawn obstacles (eq. 3.2)
   double key_press_s = 0.15;             // time to find and press a key
   double key_release_lag_s = 0.20;       // reaction from "there" to the key released
   double release_anticipation = 0.6;     // fraction of the reaction distance the subject anticipates (0..1)
   double teach_box_overhead_s = 0.35;    // teach box: enable switch + mode/axis keys per jog (section 4.2)
   double obstacle_margin_m = 0.06;       // height the subject plans to keep the tip above an obstacle, m
+  double endpoint_sd_m = 0.002;          // reach endpoint noise at zero speed (EndpointError's a), m
+  double endpoint_sd_per_speed_s = 0.02; // its growth with the mean speed of the reach (b), s
 };
 
 // mean and standard deviation of each parameter (name -> {mean, sd}); a draw is clipped to

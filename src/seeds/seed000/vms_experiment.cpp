@@ -20,9 +20,8 @@ const std::vector<std::string>& VmsPositioningCases() {
   return cases;
 }
 
-// one attempt of a case by a subject who has already failed it `failures_before` times: after each
-// collision the subject keeps kMarginPerFailureM more height above the obstacles (docs D18)
-constexpr double kMarginPerFailureM = 0.01;
+// one attempt of a case by a subject who has already failed it `failures_before` times: the
+// subjects file's learning rule sets the clearance it keeps (docs D18)
 TrialRecord RunVmsPositioningTrial(const std::string& case_id, int subject, int attempt, int failures_before,
                                    const ExperimentOptions& o, const Registry& registry) {
   const std::string file = DataPath("scenarios/vms_" + case_id + ".yaml");
@@ -44,11 +43,12 @@ TrialRecord RunVmsPositioningTrial(const std::string& case_id, int subject, int 
   sets.push_back("seed=" + std::to_string(r.seed));
   sets.push_back(prefix + "subject=" + std::to_string(subject));
   sets.push_back(prefix + "subject_seed=" + std::to_string(o.seed));
-  const vms::HumanParams hp =
-      SubjectParams(LoadSubjects(DataPath("config/subjects_seed000.yaml")), subject, o.seed, &r.subject_profile);
-  if (failures_before > 0) {
+  const SubjectsFile subjects = LoadSubjects(DataPath("config/subjects_seed000.yaml"));
+  const vms::HumanParams hp = SubjectParams(subjects, subject, o.seed, &r.subject_profile);
+  const double clearance = subjects.learning.Clearance(hp.obstacle_margin_m, failures_before);
+  if (clearance != hp.obstacle_margin_m) {
     char margin[64];
-    std::snprintf(margin, sizeof margin, "%.17g", hp.obstacle_margin_m + kMarginPerFailureM * failures_before);
+    std::snprintf(margin, sizeof margin, "%.17g", clearance);
     sets.push_back(prefix + "clearance_m=" + margin);
   }
   RunExperimentTrial(file, o, sets, registry, "task.task_time_s",

@@ -64,13 +64,27 @@ std::unique_ptr<Plugin> MakeVms(const PluginSpec& spec, TrialContext& ctx) {
   Vec3Key(p, "hand_init_right_m", c.p_World_hand_init_m[1], -10, 10);
   Vec3Key(p, "tracker_init_left_m", c.p_Tracker_hand_init_m[0], -10, 10);
   Vec3Key(p, "tracker_init_right_m", c.p_Tracker_hand_init_m[1], -10, 10);
+  std::string feedback = "measured";
+  p.Choice("feedback", feedback, {"measured", "resync"});
+  c.feedback = feedback == "measured" ? vms::VmsFeedback::kMeasured : vms::VmsFeedback::kResync;
   double tol_deg = RadToDeg(c.resync_tolerance_rad);
   p.Number("resync_tolerance_deg", tol_deg, 0.01, 180);
   c.resync_tolerance_rad = DegToRad(tol_deg);
   p.Number("resync_window_s", c.resync_window_s, 0.01, 10);
+  // eq. 3.2's viewpoint: gaze point and the initial spherical coordinates about it
+  Vec3 gaze = c.viewpoint.X_World_Gaze.translation();
+  Vec3Key(p, "gaze_m", gaze, -10, 10);
+  c.viewpoint.X_World_Gaze.translation() = gaze;
+  double theta_deg = RadToDeg(c.viewpoint.initial.theta_rad), phi_deg = RadToDeg(c.viewpoint.initial.phi_rad);
+  p.Number("view_r_m", c.viewpoint.initial.r_m, 0.05, 100);
+  p.Number("view_theta_deg", theta_deg, 5, 175);
+  p.Number("view_phi_deg", phi_deg, -360, 360);
+  c.viewpoint.initial.theta_rad = DegToRad(theta_deg);
+  c.viewpoint.initial.phi_rad = DegToRad(phi_deg);
+  p.Number("head_c_per_m", c.viewpoint.c_per_m, 1e-3, 100);
   p.Finish();
   // the fed-back theta answers commands sent a round trip ago, plus the twin's own lag (~43 ms)
-  if (c.resync_window_s < 2 * (ctx.scenario.link.delay_s + ctx.scenario.link.jitter_s) + 0.06)
+  if (c.feedback == vms::VmsFeedback::kResync && c.resync_window_s < 2 * (ctx.scenario.link.delay_s + ctx.scenario.link.jitter_s) + 0.06)
     p.Fail("resync_window_s", "must exceed 2 x (link.delay_s + link.jitter_s) + 0.06 s (round trip and the robot's lag), got " +
                                   std::to_string(c.resync_window_s));
   // the start angles as the robot end reports them (the port is active before plugins are built)
@@ -142,6 +156,9 @@ std::unique_ptr<OperatorDevice> MakeVmsHuman(const OperatorContext& oc) {
   bool drawn = true;
   op.Bool("obstacles_drawn", drawn);
   op.Number("target_tolerance_m", task.target_tolerance_m, 1e-4, 0.1);
+  op.Number("hidden_threshold", task.hidden_threshold, 0, 1);
+  op.Number("occlusion_slowdown", task.occlusion_slowdown, 0, 100);
+  op.Number("head_range_m", task.head_range_m, 0, 1);
   Vec3Key(op, "tracker_rest_left_m", task.p_Tracker_rest_m[0], -10, 10);
   Vec3Key(op, "tracker_rest_right_m", task.p_Tracker_rest_m[1], -10, 10);
   const vms::HumanParams hp = ReadSubject(op, nullptr);
@@ -153,8 +170,8 @@ std::unique_ptr<OperatorDevice> MakeVmsHuman(const OperatorContext& oc) {
   task.tracker_latency_s = sp.tracker_latency_s;
   task.glove_rate_hz = sp.glove_rate_hz;
   task.glove_resolution = sp.glove_resolution;
-  // section 4.2.2: drawn virtual obstacles block the view of the virtual robot before a grasp
-  task.view_occluded = drawn;
+  // section 4.2.2: drawn virtual obstacles can hide the tip and the balls from the operator's eye
+  task.obstacles_drawn = drawn;
   ReadPositioningScene(m, task.targets_m, task.obstacles);
   return std::make_unique<vms::VmsHumanOperator>(task, hp, s.seed);
 }
@@ -229,6 +246,13 @@ SubjectsFile LoadSubjects(const std::string& path) {
     out.profiles.push_back(prof);
   }
   profiles->Finish();
+  if (std::optional<YamlMap> lm = top.Map("learning")) {
+    std::string rule = "margin_step";
+    lm->Choice("rule", rule, {"none", "margin_step"});
+    out.learning.kind = rule == "none" ? LearningRule::Kind::kNone : LearningRule::Kind::kMarginStep;
+    lm->Number("margin_per_failure_m", out.learning.margin_per_failure_m, 0, 1);
+    lm->Finish();
+  }
   const YAML::Node subs = top.Raw("subjects");
   if (!subs.IsDefined() || !subs.IsSequence() || subs.size() == 0)
     top.Fail("subjects", "expected a non-empty list of {id, profile, ...}");

@@ -31,9 +31,20 @@ struct SubjectEntry {
   std::string id;       // "A"
   std::string profile;  // "novice"
 };
+// what a subject learns from a collision in the experiment's repeated attempts of a case
+struct LearningRule {
+  enum class Kind { kNone, kMarginStep } kind = Kind::kMarginStep;
+  double margin_per_failure_m = 0.01;  // kMarginStep: height added above the obstacles per collision so far
+  // the clearance of an attempt after `failures` collisions in this case
+  double Clearance(double drawn_margin_m, int failures) const {
+    return kind == Kind::kMarginStep ? drawn_margin_m + margin_per_failure_m * failures : drawn_margin_m;
+  }
+};
+
 struct SubjectsFile {
   std::vector<vms::SubjectProfile> profiles;
   std::vector<SubjectEntry> subjects;
+  LearningRule learning;
 };
 // throws ConfigError naming the file, line, key and value
 SubjectsFile LoadSubjects(const std::string& path);

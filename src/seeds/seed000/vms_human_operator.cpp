@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seeds/seed000/pure/head_viewpoint.h"
+
 namespace teletwin::vms {
 namespace {
 constexpr int8_t kActionGrasp = 2;     // HandAction::kGrasp
@@ -18,7 +20,7 @@ VmsHumanOperator::VmsHumanOperator(VmsHumanTask task, HumanParams params, uint64
 }
 
 Vec3 VmsHumanOperator::Perceive(const Vec3& p) {
-  const double s = p_.perception_noise_m;
+  const double s = p_.perception_noise_m * careful_;
   const double x = rng_.Normal(0, s), y = rng_.Normal(0, s), z = rng_.Normal(0, s);
   return p + Vec3(x, y, z);
 }
@@ -32,7 +34,70 @@ void VmsHumanOperator::StartSub(double t, const Vec3& goal_tracker, double virtu
   sub_.p0 = sub_.At(t);
   sub_.p1 = goal_tracker;
   sub_.t0_s = t;
-  sub_.duration_s = FittsTime(p_.fitts_a_s, p_.fitts_b_s_per_bit, virtual_distance_m, width_m);
+  sub_.duration_s = careful_ * FittsTime(p_.fitts_a_s, p_.fitts_b_s_per_bit, virtual_distance_m, width_m);
+  // the hand lands off the aim by signal-dependent noise (overshoot, undershoot, sideways)
+  sub_.p1 += EndpointError(sub_.p1 - sub_.p0, sub_.duration_s, p_.endpoint_sd_m, p_.endpoint_sd_per_speed_s,
+                           task_.endpoint_cross_ratio, rng_);
+}
+
+Vec3 VmsHumanOperator::EyeFor(const Vec3& d_head_m) const {
+  // seed 000 eq. 3.2 (ApplyHeadDisplacement), with HeadViewpoint's default theta limits
+  const SphericalViewpoint v0{scene_->view_initial[0], scene_->view_initial[1], scene_->view_initial[2]};
+  SphericalViewpoint v = ApplyHeadDisplacement(v0, d_head_m, scene_->view_c_per_m);
+  const HeadViewpointConfig limits;
+  v.theta_rad = std::clamp(v.theta_rad, limits.theta_min_rad, limits.theta_max_rad);
+  v.r_m = std::max(v.r_m, limits.r_min_m);
+  Pose X_World_Gaze = Pose::Identity();
+  X_World_Gaze.linear() = scene_->R_World_Gaze;
+  X_World_Gaze.translation() = scene_->p_World_gaze_m;
+  return ViewpointPosition(X_World_Gaze, v);
+}
+
+double VmsHumanOperator::Visibility(const Vec3& eye, int target) const {
+  const std::vector<Vec3> tip = BallSightPoints(eye, scene_->p_World_tcp_virtual_m, task_.tip_sight_radius_m);
+  double f = VisibleFraction(eye, tip, task_.obstacles);
+  if (target >= 0 && target < static_cast<int>(task_.targets_m.size())) {
+    const std::vector<Vec3> ball = BallSightPoints(eye, task_.targets_m[target], task_.ball_radius_m);
+    f = std::min(f, VisibleFraction(eye, ball, task_.obstacles));
+  }
+  return f;
+}
+
+bool VmsHumanOperator::LookPastObstacles(double t, int target) {
+  careful_ = 1.0;
+  if (!task_.obstacles_drawn) return false;
+  const Vec3 d_now = head_.At(t);
+  const double f_now = Visibility(EyeFor(d_now), target);
+  if (f_now >= task_.hidden_threshold) {
+    careful_ = 1.0 + task_.occlusion_slowdown * (1.0 - f_now);
+    return false;
+  }
+  // the head position (a grid over +-range in x and z, eq. 3.2's phi and theta) that shows the
+  // most, the nearest of equals
+  Vec3 best = d_now;
+  double f_best = f_now, move_best = 0;
+  const double r = task_.head_range_m;
+  for (int i = -4; i <= 4; ++i) {
+    for (int k = -4; k <= 4; ++k) {
+      const Vec3 d(r * i / 4.0, 0.0, r * k / 4.0);
+      const double f = Visibility(EyeFor(d), target), move = (d - d_now).norm();
+      if (f > f_best + 1e-12 || (f > f_best - 1e-12 && f > f_now + 1e-12 && move < move_best)) best = d, f_best = f, move_best = move;
+    }
+  }
+  careful_ = 1.0 + task_.occlusion_slowdown * (1.0 - f_best);
+  if (f_best <= f_now + 1e-12) return false;  // no head position helps: go on carefully
+  ++view_adjustments_;
+  head_.p0 = d_now;
+  head_.p1 = best;
+  head_.t0_s = t;
+  head_.duration_s = p_.view_adjust_s;
+  // the hand waits where it is while the head moves
+  const Vec3 here = sub_.At(t);
+  sub_.p0 = sub_.p1 = here;
+  sub_.t0_s = t;
+  sub_.duration_s = 0;
+  next_decision_s_ = t + p_.view_adjust_s + p_.reaction_time_s;
+  return true;
 }
 
 void VmsHumanOperator::PlanPath() {
@@ -59,7 +124,7 @@ void VmsHumanOperator::Decide(double t) {
       // look at the scene (and past the drawn obstacles), then reach for the tip
       if (!started_) {
         started_ = true;
-        next_decision_s_ = t + react + (task_.view_occluded ? p_.view_adjust_s : 0.0);
+        next_decision_s_ = t + react;
         return;
       }
       phase_ = HumanPhase::kReach;
@@ -76,6 +141,7 @@ void VmsHumanOperator::Decide(double t) {
         next_decision_s_ = t + p_.gesture_time_s + 0.06;
         return;
       }
+      if (sub_.End() <= t && LookPastObstacles(t, -1)) return;
       if (sub_.End() > t) ++corrections_;
       // relative to the virtual hand the operator sees (a fixture may have shifted it, D10)
       const Vec3 goal = sub_.At(t) + s.R_World_View.transpose() * (tip - hand) / s.hand_scale;
@@ -146,6 +212,13 @@ void VmsHumanOperator::Decide(double t) {
         next_decision_s_ = t + 0.1;  // let the virtual robot come to rest before correcting
         return;
       }
+      // hidden by a drawn obstacle: look past it first (the tip and the ball this leg goes to)
+      int goal_ball = -1;
+      for (size_t k = path_i_; k < path_.size() && goal_ball < 0; ++k) goal_ball = path_target_[k];
+      if (LookPastObstacles(t, goal_ball)) {
+        wait_started_s_ = -1;
+        return;
+      }
       // (corrective) submovement: move the real hand by the error seen, scaled by the gain
       const bool first = sub_.End() <= t && wait_started_s_ == t;
       const double gain = first ? 1.0 : p_.correction_gain;
@@ -174,6 +247,12 @@ DeviceStatus VmsHumanOperator::Read(double now_s, OperatorFrame& out) {
   out.X_Tracker_point[static_cast<int>(Tracked::kRightHand)].translation() = HandAt(ts);
   out.X_Tracker_point[static_cast<int>(Tracked::kLeftHand)].translation() = task_.p_Tracker_rest_m[0] + tremor_.At(ts + 0.37);
   out.valid[static_cast<int>(Tracked::kRightHand)] = true;
+  // the head tracker (eq. 3.2 moves the viewpoint with it)
+  out.X_Tracker_point[static_cast<int>(Tracked::kHead)].translation() = task_.p_Tracker_head_rest_m + head_.At(ts);
+  out.valid[static_cast<int>(Tracked::kHead)] = true;
+  // time with the tip or the ball partly hidden (careful motion)
+  if (careful_ > 1.0) hidden_s_ += std::max(0.0, now_s - last_read_s_);
+  last_read_s_ = now_s;
   out.valid[static_cast<int>(Tracked::kLeftHand)] = true;
   // gloves: deterministic per sample instant (a hash of the sample index), quantised to 8 bits
   const double flex = FlexAt(tg);
@@ -186,6 +265,13 @@ DeviceStatus VmsHumanOperator::Read(double now_s, OperatorFrame& out) {
                         task_.glove_resolution;
   }
   return DeviceStatus::kOk;
+}
+
+void VmsHumanOperator::ReportMetrics(std::map<std::string, double>& metrics) const {
+  metrics["operator.view_adjustments"] = view_adjustments_;
+  metrics["operator.hidden_s"] = hidden_s_;
+  metrics["operator.corrections"] = corrections_;
+  metrics["operator.regrasps"] = regrasps_;
 }
 
 DeviceStatus VmsHumanOperator::Feedback(double now_s, const OperatorFeedback& feedback) {

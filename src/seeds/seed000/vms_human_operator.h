@@ -9,6 +9,7 @@
 // with 8-bit resolution (Table 3.3).
 
 #include <array>
+#include <map>
 #include <vector>
 
 #include "core/random.h"
@@ -29,7 +30,13 @@ struct VmsHumanTask {
   double grasp_width_m = 0.04;              // Fitts width of the tip when reaching to grasp
   double settle_speed_m_s = 0.03;           // the operator waits for the tip to slow below this
   double max_wait_s = 1.0;                  // ... but at most this long before correcting
-  bool view_occluded = false;               // drawn obstacles block the view (near site, section 4.2.2)
+  bool obstacles_drawn = false;             // the obstacles are drawn in the virtual scene and may hide things
+  double hidden_threshold = 0.5;            // a view adjustment when less than this fraction of the tip or ball is seen
+  double occlusion_slowdown = 1.0;          // partly hidden: reach time x (1 + this x hidden fraction), noise likewise
+  double head_range_m = 0.2;                // head displacements tried, +-, in x and z (eq. 3.2 input)
+  double tip_sight_radius_m = 0.02;         // the gripper as a ball of this radius around the tcp
+  double ball_radius_m = 0.02;              // section 4.2.1
+  double endpoint_cross_ratio = 0.5;        // EndpointError: across / along (van Beers et al. 2004)
   bool wait_for_robot = true;               // a ball counts when the fed-back robot is in it
   double tracker_rate_hz = 40;              // Table 3.1, three receivers
   double tracker_latency_s = 0.004;         // Table 3.2
@@ -37,6 +44,7 @@ struct VmsHumanTask {
   double glove_resolution = 1.0 / 255.0;    // Table 3.3 8-bit minimum dynamic range
   double glove_noise = 0.01;                // sensor noise, rms, scaled units
   std::array<Vec3, 2> p_Tracker_rest_m{Vec3(-0.2, 0, 0), Vec3(0.2, 0, 0)};  // hands at rest [left, right]
+  Vec3 p_Tracker_head_rest_m = Vec3(0, -0.3, 0.45);  // head at rest (tracker frame), the eq. 3.2 reference
 };
 
 // where the operator is in the task
@@ -57,9 +65,18 @@ class VmsHumanOperator : public OperatorDevice {
   int TargetsDone() const { return targets_done_; }
   int Corrections() const { return corrections_; }
   int Regrasps() const { return regrasps_; }
+  int ViewAdjustments() const { return view_adjustments_; }
+  void ReportMetrics(std::map<std::string, double>& metrics) const override;
+  // the eye (world, m) for a head displacement from the reference (tracker frame, m), by eq. 3.2
+  Vec3 EyeFor(const Vec3& d_head_m) const;
+  // the smaller visible fraction of the tip and of ball `target` (-1: the tip only) from the eye
+  double Visibility(const Vec3& eye_m, int target) const;
 
  private:
   Vec3 Perceive(const Vec3& p);
+  // section 4.2.2: when the tip or the ball is mostly hidden, a head movement to the best view
+  // (returns true: the hand waits for it); partly hidden: careful_ > 1
+  bool LookPastObstacles(double t, int target);
   void Decide(double t);
   void StartSub(double t, const Vec3& goal_tracker, double virtual_distance_m, double width_m);
   void PlanPath();
@@ -77,13 +94,16 @@ class VmsHumanOperator : public OperatorDevice {
   bool bound_ = false;
   HumanPhase phase_ = HumanPhase::kStart;
   Submovement sub_;                     // right hand, tracker frame
+  Submovement head_;                    // head displacement from the rest position, tracker frame
+  double careful_ = 1.0;                // >= 1: slower, more careful motion while partly hidden
   double next_decision_s_ = 0;
   double flex_from_ = 0.1, flex_to_ = 0.1, flex_t0_ = 0;
   double wait_started_s_ = -1;
   std::vector<Vec3> path_;              // remaining waypoints of the tip
   std::vector<int> path_target_;        // target index of each waypoint, -1 for a via point
   size_t path_i_ = 0;
-  int targets_done_ = 0, corrections_ = 0, regrasps_ = 0;
+  int targets_done_ = 0, corrections_ = 0, regrasps_ = 0, view_adjustments_ = 0;
+  double hidden_s_ = 0, last_read_s_ = 0;  // time with the tip or ball partly hidden
   int close_checks_ = 0;
   bool started_ = false;
 };

@@ -29,9 +29,11 @@ VmsPlugin::VmsPlugin(std::string name, VmsPluginConfig config, const mjModel* m,
             VirtualHandMap(config_.hand_scale, config_.p_World_hand_init_m[1])},
       gestures_{GestureRecognizer(config_.gesture), GestureRecognizer(config_.gesture)},
       head_(config_.viewpoint) {
+  X_World_view_ = CameraPose(config_.viewpoint.X_World_Gaze, config_.viewpoint.initial);
+  const Mat3 R = config_.rotation_follows_view ? Mat3(X_World_view_.linear()) : config_.R_World_View;
   for (int h = 0; h < 2; ++h) {
     maps_[h].SetInitialTrackerPosition(config_.p_Tracker_hand_init_m[h]);
-    maps_[h].SetViewRotation(config_.R_World_View);
+    maps_[h].SetViewRotation(R);
   }
   const size_t cap = static_cast<size_t>(std::ceil(config_.resync_window_s / config_.period_s)) + 1;
   history_.assign(cap, q0_rad);
@@ -40,7 +42,11 @@ VmsPlugin::VmsPlugin(std::string name, VmsPluginConfig config, const mjModel* m,
   kin_.SetJoints(q0_rad);
   measured_.SetJoints(q0_rad);
   scene_.hand_scale = config_.hand_scale;
-  scene_.R_World_View = config_.R_World_View;
+  scene_.R_World_View = R;
+  scene_.p_World_gaze_m = config_.viewpoint.X_World_Gaze.translation();
+  scene_.R_World_Gaze = config_.viewpoint.X_World_Gaze.linear();
+  scene_.view_initial = Vec3(config_.viewpoint.initial.r_m, config_.viewpoint.initial.theta_rad, config_.viewpoint.initial.phi_rad);
+  scene_.view_c_per_m = config_.viewpoint.c_per_m;
   scene_.p_World_hand_init_m = config_.p_World_hand_init_m;
   scene_.p_Tracker_hand_init_m = config_.p_Tracker_hand_init_m;
   last_tcp_ = kin_.TcpWorld();
@@ -63,6 +69,7 @@ void VmsPlugin::FillScene(double t) {
   last_tcp_ = tcp;
   scene_.p_World_tcp_virtual_m = tcp;
   scene_.p_World_tcp_measured_m = measured_.TcpWorld();
+  scene_.p_World_eye_m = X_World_view_.translation();
   for (int h = 0; h < 2; ++h) {
     const HandState& hs = master_.Output().hands[h];
     if (state_.cycles > 0) scene_.p_World_hand_m[h] = hs.p_World_hand_m;
@@ -73,25 +80,33 @@ void VmsPlugin::FillScene(double t) {
   scene_.valid = true;
 }
 
+bool VmsPlugin::FollowsCommands(const VecX& q) const {
+  if (history_size_ == 0) return true;
+  for (int j = 0; j < q.size(); ++j) {
+    double lo = 1e300, hi = -1e300;
+    for (size_t k = 0; k < history_size_; ++k) lo = std::min(lo, history_[k][j]), hi = std::max(hi, history_[k][j]);
+    if (q[j] < lo - config_.resync_tolerance_rad || q[j] > hi + config_.resync_tolerance_rad) return false;
+  }
+  return true;
+}
+
 PluginStatus VmsPlugin::Update(TickContext& ctx) {
   const double now = ctx.time_s;
-  // 1. the robot's theta, as the link brings it back, feeds the master (follow check)
+  // 1. the robot's theta, as the link brings it back, feeds the master (section 2.2)
   state_in_ = port_->State();  // taken in by the loop this cycle
-  if (state_in_.valid) {
+  if (state_in_.valid && state_in_.q_rad.size() == state_.theta_d_rad.size()) {
     state_.theta_measured_rad = state_in_.q_rad;
     state_.measured_valid = true;
     measured_.SetJoints(state_in_.q_rad);
-    bool follows = true;
-    for (int j = 0; j < state_in_.q_rad.size() && follows; ++j) {
-      double lo = 1e300, hi = -1e300;
-      for (size_t k = 0; k < history_size_; ++k) {
-        const double v = history_[k][j];
-        lo = std::min(lo, v), hi = std::max(hi, v);
-      }
-      const double q = state_in_.q_rad[j];
-      follows = history_size_ == 0 || (q >= lo - config_.resync_tolerance_rad && q <= hi + config_.resync_tolerance_rad);
-    }
-    if (!follows) {
+    if (config_.feedback == VmsFeedback::kMeasured) {
+      // the virtual robot takes the measured theta (clamped onto the ranges: the servos may sit a
+      // hair beyond a limit the command never passed)
+      const JointLimits& lim = config_.vms.limits;
+      VecX& q = state_.theta_measured_rad;
+      if (lim.Dof() == q.size()) q = q.cwiseMax(lim.lower_rad).cwiseMin(lim.upper_rad);
+      master_.UpdateFromMeasured(q);
+      kin_.SetJoints(q);
+    } else if (!FollowsCommands(state_in_.q_rad)) {
       master_.Reset(state_in_.q_rad);
       history_size_ = 0;
       history_head_ = 0;
@@ -106,18 +121,24 @@ PluginStatus VmsPlugin::Update(TickContext& ctx) {
   const int64_t glove_k = static_cast<int64_t>(std::floor(now * config_.glove_rate_hz));
   const bool new_glove = have && glove_k != glove_sample_;
   if (new_glove) glove_sample_ = glove_k;
+  // eq. 3.2: the head moves the operator's viewpoint (the first tracked sample is the reference)
+  if (have && frame_.Valid(Tracked::kHead)) {
+    if (!head_referenced_) {
+      head_.SetHeadReference(frame_.Point(Tracked::kHead).translation());
+      head_referenced_ = true;
+    }
+    X_World_view_ = head_.Update(frame_.Point(Tracked::kHead).translation());
+  }
+  // eq. 3.1's rotation is E_view's (section 3.1: hand motion accords with the display "despite
+  // viewpoint change")
+  if (config_.rotation_follows_view) {
+    for (auto& map : maps_) map.SetViewRotation(X_World_view_.linear());
+    scene_.R_World_View = X_World_view_.linear();
+  }
   const Tracked which[2] = {Tracked::kLeftHand, Tracked::kRightHand};
   for (int h = 0; h < 2; ++h) {
     HandInput& in = input_.hands[h];
     in.tracked = have && frame_.Valid(which[h]);
-    // eq. 3.2: the head moves the operator's viewpoint (the first tracked sample is the reference)
-    if (h == 0 && have && frame_.Valid(Tracked::kHead)) {
-      if (!head_referenced_) {
-        head_.SetHeadReference(frame_.Point(Tracked::kHead).translation());
-        head_referenced_ = true;
-      }
-      X_World_view_ = head_.Update(frame_.Point(Tracked::kHead).translation());
-    }
     // seed 000 eq. 3.1
     if (in.tracked) in.p_World_hand_m = maps_[h].Map(frame_.Point(which[h]).translation());
     if (new_glove) gesture_now_[h] = gestures_[h].Update(h == 0 ? frame_.glove_left : frame_.glove_right);

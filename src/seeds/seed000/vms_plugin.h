@@ -1,13 +1,16 @@
 #pragma once
 // The seed 000 Virtual Manipulation System on the loop (Fig. 2.4). Every robot cycle (7.1 ms):
-// read the operator device (hands, gloves), eq. 3.1 hand map, gesture recognition, one
-// VirtualRobotMaster update on the kinematic copy of the arm (link primitives, mj_jac), theta_d
-// sent to the robot port (the link in front of the twin). The twin's theta read back through the
-// link feeds the master in the next cycle as a follow check: while the robot follows, the master
-// keeps integrating its own theta_d (eq. 2.5; the virtual robot never jumps); when the fed-back
-// theta leaves the envelope of the commands of the last `resync_window_s` by more than
-// `resync_tolerance_rad` (the robot refused, stopped or was blocked), the master is re-seeded at
-// rest on the fed-back theta (event `vms_resync`; the hands' actions end).
+// read the operator device (hands, gloves, head), eq. 3.2 viewpoint, eq. 3.1 hand map (rotation
+// of the current view), gesture recognition, one VirtualRobotMaster update on the kinematic copy
+// of the arm (link primitives, mj_jac), theta_d sent to the robot port (the link in front of the
+// twin). The twin's theta read back through the link feeds the master in the next cycle:
+// - `feedback: measured` (section 2.2 as written, the default): the virtual robot's joint
+//   positions become the fed-back theta before each update (eq. 2.5's velocity is kept), so every
+//   command is the last measured theta plus one cycle of motion and the link's round trip reaches
+//   the operator;
+// - `feedback: resync` (the earlier form): the master integrates its own theta_d and is re-seeded
+//   at rest on the fed-back theta only when theta leaves the envelope of the commands of the last
+//   `resync_window_s` by more than `resync_tolerance_rad` (event `vms_resync`; actions end).
 
 #include <array>
 #include <deque>
@@ -28,13 +31,19 @@
 
 namespace teletwin::vms {
 
+// how the fed-back theta updates the virtual robot (section 2.2)
+enum class VmsFeedback { kMeasured, kResync };
+
 struct VmsPluginConfig {
+  VmsFeedback feedback = VmsFeedback::kMeasured;
   VmsConfig vms;                         // Table 4.1 and the fixture mode
   GestureConfig gesture;                 // D7
   double period_s = 0.0071;              // the robot cycle
   double glove_rate_hz = 60;             // gestures are recognised once per glove sample
   double hand_scale = 1.0;               // eq. 3.1 scale, virtual m per tracker m
-  Mat3 R_World_View = Mat3::Identity();  // eq. 3.1 rotation (view frame)
+  // eq. 3.1 rotation: that of E_view (section 3.1), i.e. of the eq. 3.2 viewpoint, followed live
+  bool rotation_follows_view = true;     // false: R_World_View below, fixed
+  Mat3 R_World_View = Mat3::Identity();  // used when rotation_follows_view is false
   std::array<Vec3, 2> p_World_hand_init_m{Vec3(0.25, 0.35, 0.55), Vec3(0.25, -0.35, 0.55)};  // [left, right]
   std::array<Vec3, 2> p_Tracker_hand_init_m{Vec3(-0.2, 0, 0), Vec3(0.2, 0, 0)};              // calibration
   double resync_tolerance_rad = 0.0873;  // 5 deg outside the command envelope
@@ -86,6 +95,8 @@ class VmsPlugin : public Plugin, public OverlaySource, public ViewpointSource, p
 
  private:
   void FillScene(double t);
+  // resync mode: q within the tolerance of the envelope of the recent commands
+  bool FollowsCommands(const VecX& q) const;
   std::string name_;
   VmsPluginConfig config_;
   RobotPort* port_;

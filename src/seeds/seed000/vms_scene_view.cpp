@@ -12,6 +12,11 @@ VmsSceneChannels MakeVmsSceneChannels() {
       C::Vector("vms.v_tcp_virtual", &VmsSceneView::v_World_tcp_virtual_m_s),
       C::Number("vms.hand_scale", &VmsSceneView::hand_scale),
       C::Matrix("vms.R_world_view", &VmsSceneView::R_World_View),
+      C::Vector("vms.eye", &VmsSceneView::p_World_eye_m),
+      C::Vector("vms.gaze", &VmsSceneView::p_World_gaze_m),
+      C::Matrix("vms.R_world_gaze", &VmsSceneView::R_World_Gaze),
+      C::Vector("vms.view_initial", &VmsSceneView::view_initial),
+      C::Number("vms.view_c_per_m", &VmsSceneView::view_c_per_m),
   };
   for (int h = 0; h < 2; ++h) {
     const std::string side = h == 0 ? "left" : "right";

@@ -20,6 +20,13 @@ struct VmsSceneView {
   std::array<Vec3, 2> p_World_hand_m{Vec3::Zero(), Vec3::Zero()};   // virtual hands (after fixture), [left, right]
   std::array<int8_t, 2> action{};                         // HandAction of each hand, as int
   std::array<bool, 2> in_selection{};                     // hand within the selection region
+  // the viewpoint (eq. 3.2): where the display looks from, and the map from head displacement
+  // to viewpoint as the operator has learned it in training (gaze frame, initial r, theta, phi, c)
+  Vec3 p_World_eye_m = Vec3::Zero();
+  Vec3 p_World_gaze_m = Vec3::Zero();
+  Mat3 R_World_Gaze = Mat3::Identity();
+  Vec3 view_initial = Vec3::Zero();  // (r m, theta rad, phi rad)
+  double view_c_per_m = 1.0;
   // eq. 3.1 as the operator has learned it in training: p_v = init_v + s R (p_tracker - init_tracker)
   double hand_scale = 1.0;
   Mat3 R_World_View = Mat3::Identity();

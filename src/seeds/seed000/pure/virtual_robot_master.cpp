@@ -54,6 +54,11 @@ void VirtualRobotMaster::Reset(const VecX& q_rad) {
   cycle_ = 0;
 }
 
+void VirtualRobotMaster::UpdateFromMeasured(const VecX& theta_rad) {
+  dyn_.Reset(theta_rad, dyn_.Velocity());
+  out_.theta_d_rad = dyn_.Position();
+}
+
 void VirtualRobotMaster::Emit(VmsEventType type, int hand, int joint, HandAction action) {
   // capacity is reserved for the worst case; never grow in the loop
   if (out_.events.size() < out_.events.capacity())

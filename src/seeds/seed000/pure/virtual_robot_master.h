@@ -106,6 +106,12 @@ class VirtualRobotMaster {
 
   // resets joints (n, rad, at rest) and hand states
   void Reset(const VecX& q_rad);
+  // section 2.2: "the master side receives a feedback theta from the teleoperator to update the
+  // state of the virtual robot in the next control cycle": the joint positions become the fed-back
+  // theta (n, rad, within the ranges), the velocity of eq. 2.5 and the hands' actions are kept
+  // (a grasp point is fixed in its link's frame, so it moves with the link); throws
+  // std::invalid_argument on a size mismatch or a theta outside a range
+  void UpdateFromMeasured(const VecX& theta_rad);
 
   // one robot cycle; never throws, problems become events and the status
   const MasterOutput& Update(const MasterInput& input, const PointJacobianFn& jacobian);
