@@ -16,6 +16,13 @@ plugins:
   - type: vms_jog
     name: jog
     device: keyboard
+    # the jog constants (none is in the thesis; docs/SEED000.md "Jog constants" halves and doubles each):
+    jog_speed_m_s: 0.10        # jog speed: a MELFA teach box's XYZ jog at a mid override (chosen; 10 cm/s)
+    fine_speed_m_s: 0.02       # fine jog for the last centimetres (chosen: a fifth of the jog speed)
+    fine_distance_m: 0.03      # below this remaining distance the subject jogs fine (chosen: 1.5 ball diameters)
+    target_tolerance_m: 0.008  # per-axis aim at a ball centre (chosen: well inside the 2 cm ball the monitor counts)
+    via_tolerance_m: 0.03      # per-axis aim at a via point above the obstacles (chosen)
+    still_speed_m_s: 0.004     # the subject judges a position once the tip looks still (chosen)
     subjects: config/subjects_seed000.yaml
     subject: 2        # Table 4.2 subject C; the experiment sets it per subject
     subject_seed: 1

@@ -128,6 +128,8 @@ std::unique_ptr<Plugin> MakeJog(const PluginSpec& spec, TrialContext& ctx) {
   p.Number("fine_speed_m_s", task.fine_speed_m_s, 1e-4, 1.0);
   p.Number("fine_distance_m", task.fine_distance_m, 0, 1.0);
   p.Number("target_tolerance_m", task.target_tolerance_m, 1e-4, 0.1);
+  p.Number("via_tolerance_m", task.via_tolerance_m, 1e-4, 0.5);
+  p.Number("still_speed_m_s", task.still_speed_m_s, 0, 1.0);
   const vms::HumanParams hp = ReadSubject(p, nullptr);
   // the subject's own margin unless the scenario fixes one
   task.clearance_m = hp.obstacle_margin_m;
