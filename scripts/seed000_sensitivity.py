@@ -45,16 +45,20 @@ def seeds_from(exp_dir):
     seeds = {}
     with open(os.path.join(exp_dir, "trials.csv")) as f:
         for row in csv.DictReader(f):
-            seeds[(int(row["subject"]), int(row["trial"]))] = int(row["seed"])
+            seeds[(int(row["subject"]) - 1, int(row["trial"]) - 1)] = int(row["seed"])  # 1-based in trials.csv
     return seeds
 
 
 def run(case, seed, sets, out):
-    args = [TELETWIN, "run", os.path.join(ROOT, "scenarios", f"vms_{case}.yaml"), "--seed", str(seed), "--out", out]
+    # the seed as a scenario key: `--seed` takes signed 64-bit values only, trials.csv has unsigned ones
+    args = [TELETWIN, "run", os.path.join(ROOT, "scenarios", f"vms_{case}.yaml"), "--set", f"seed={seed}", "--out", out]
+    result = os.path.join(out, "result.json")
+    if os.path.exists(result):
+        os.remove(result)  # never read an earlier run's result
     for s in sets:
         args += ["--set", s]
     subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
-    with open(os.path.join(out, "result.json")) as f:
+    with open(result) as f:
         r = json.load(f)
     m = r["metrics"]
     return r["success"], m.get("task.task_time_s"), m
