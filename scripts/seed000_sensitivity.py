@@ -7,6 +7,7 @@ experiment's seeds (the `seed` column of an experiment's trials.csv), one `telet
 STUDY is one of
   jog         the keyboard - teach box margin (1-6 minus 1-5) with each invented jog constant
               halved and doubled
+  jogswing    the same margin when the subjects swing J1 in joint jog over the obstacles
   scale       Table 4.1's factor to SI (0.005, 0.01, 0.02): case 1-2, subject C
   sideview    occlusion from a side viewpoint (view_phi_deg 90): 1-1, 1-3, 1-2, 1-4
   feedback    section 2.2's measured feedback: 1-2 and 2-2 with feedback: measured
@@ -23,7 +24,7 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-TELETWIN = os.path.join(ROOT, "build", "teletwin")
+TELETWIN = os.environ.get("TELETWIN", os.path.join(ROOT, "build", "teletwin"))
 T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045]
 
@@ -81,10 +82,11 @@ def scaled_yaml(src, dst, key, factor):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("exp_dir")
-    ap.add_argument("study", choices=["jog", "scale", "sideview", "feedback"])
+    ap.add_argument("study", choices=["jog", "jogswing", "scale", "sideview", "feedback"])
     ap.add_argument("--attempts", type=int, default=3)
     ap.add_argument("--subjects", type=int, default=3)
     ap.add_argument("--out", default="/tmp/teletwin_seed000_sensitivity")
+    ap.add_argument("--skip", type=int, default=0, help="jog: leave out the first N variants (a resumed study)")
     a = ap.parse_args()
     seeds = seeds_from(a.exp_dir)
     os.makedirs(a.out, exist_ok=True)
@@ -97,7 +99,7 @@ def main():
     def jog_sets(s):
         return [f"plugins.0.subject={s}", "plugins.0.subject_seed=1"]
 
-    if a.study == "jog":
+    if a.study in ("jog", "jogswing"):
         plugin_keys = {"jog_speed_m_s": 0.10, "fine_speed_m_s": 0.02, "fine_distance_m": 0.03}
         subject_keys = ["key_press_s", "teach_box_overhead_s", "key_release_lag_s", "release_anticipation"]
         variants = [("baseline", [])]
@@ -109,9 +111,12 @@ def main():
                 path = os.path.join(a.out, f"subjects_{k}_{f:g}.yaml")
                 scaled_yaml(subjects_yaml, path, k, f)
                 variants.append((f"{k} x{f:g}", [f"plugins.0.subjects={path}"]))
-        print("| variant | n | 1-5 mean (s) | 1-6 mean (s) | margin 1-6 - 1-5 (s) | 95 % CI (s) |")
-        print("|---|---|---|---|---|---|")
-        for name, sets in variants:
+        if a.study == "jogswing":
+            variants = [("strategy joint_swing", ["plugins.0.strategy=joint_swing"])]
+        if a.skip == 0:
+            print("| variant | n | 1-5 mean (s) | 1-6 mean (s) | margin 1-6 - 1-5 (s) | 95 % CI (s) |")
+            print("|---|---|---|---|---|---|")
+        for name, sets in variants[a.skip:]:
             diffs, t15, t16 = [], [], []
             for s in range(a.subjects):
                 for t in range(a.attempts):

@@ -321,5 +321,24 @@ TEST(Occlusion, DrawnObstaclesCostViewAdjustmentsDuringTheTrialFromASideView) {
               without.at("task.task_time_s"));
 }
 
+TEST(JogModes, TheTeachBoxSwingsJ1OverTheObstaclesWhenTheSubjectUsesJointJog) {
+  // section 4.2: the devices jog single joints too. With strategy joint_swing the subject goes up,
+  // swings J1 at the safe height to the next ball's azimuth and comes down; the arc keeps radius
+  // and height, so the legs over the pillars need one key (J1) instead of x then y on the teach box
+  std::map<std::string, double> xyz, swing;
+  for (const char* strategy : {"xyz", "joint_swing"}) {
+    Trial t(LoadScenario("scenarios/vms_1-6.yaml", {std::string("plugins.0.strategy=") + strategy, "plugins.0.subject=2"}));
+    const TrialResult r = t.Run();
+    ASSERT_TRUE(r.success) << strategy << ": " << r.failure;
+    (std::string(strategy) == "xyz" ? xyz : swing) = r.metrics;
+  }
+  EXPECT_EQ(xyz.at("jog.joint_presses"), 0.0);
+  EXPECT_GE(swing.at("jog.joint_presses"), 2.0);  // ball 1 -> 2 and 2 -> 3 go over a pillar
+  EXPECT_EQ(swing.at("jog.range_stops"), 0.0);
+  std::printf("teach box, subject C: xyz %.2f s (%g presses), joint swing %.2f s (%g presses, %g of J1)\n",
+              xyz.at("task.task_time_s"), xyz.at("jog.key_presses"), swing.at("task.task_time_s"),
+              swing.at("jog.key_presses"), swing.at("jog.joint_presses"));
+}
+
 }  // namespace
 }  // namespace teletwin::test

@@ -26,6 +26,10 @@ struct JogTask {
   double fine_speed_m_s = 0.02;        // fine jog speed for the last centimetres
   double fine_distance_m = 0.03;       // remaining distance below which the operator jogs fine
   double still_speed_m_s = 0.004;      // the operator judges a position only once the robot looks still
+  // section 4.2: the devices also jog single joints. joint_swing: a leg that goes over the
+  // obstacles at the safe height swings J1 (joint jog) instead of jogging across in XYZ
+  bool joint_swing = false;
+  double joint_speed_rad_s = 0.2094;   // J1 joint jog speed (12 deg/s: the XYZ jog speed at the balls' 0.5 m radius)
 };
 
 class JogOperator {
@@ -39,9 +43,13 @@ class JogOperator {
   const Vec3& Keys() const { return keys_; }
   // jog speed of the held keys, m/s
   double Speed() const { return speed_; }
+  // joint jog: +1 / -1 while the J1 key is held (joint mode), 0 otherwise; at JointSpeed() rad/s
+  int JointKey() const { return joint_key_; }
+  double JointSpeed() const { return task_.joint_speed_rad_s; }
   bool Done() const { return done_; }
   int TargetsDone() const { return targets_done_; }
   int KeyPresses() const { return presses_; }
+  int JointPresses() const { return joint_presses_; }
 
  private:
   void Plan(const Vec3& from);
@@ -53,7 +61,10 @@ class JogOperator {
   double speed_ = 0;
   std::vector<Vec3> path_;
   std::vector<int> path_target_;
+  std::vector<bool> path_joint_;  // the waypoint is reached by a J1 swing (its azimuth about the base)
   size_t path_i_ = 0;
+  int joint_key_ = 0, pending_joint_ = 0, joint_presses_ = 0;
+  double joint_release_at_ = -1;
   bool planned_ = false, done_ = false;
   int targets_done_ = 0, presses_ = 0;
   // what the operator does next

@@ -34,6 +34,7 @@ PluginStatus JogPlugin::Update(TickContext& ctx) {
   seen_.SetJoints(state_.q_rad);
   Vec3 keys = Vec3::Zero();
   double speed = 0;
+  int joint_key = 0;
   if (device_) {
     // a person at the keyboard: the held keys as the device reports them (none while it is silent
     // or at fault)
@@ -48,6 +49,24 @@ PluginStatus JogPlugin::Update(TickContext& ctx) {
     op_->Update(now, seen_.TcpWorld());
     keys = op_->Keys();
     speed = op_->Speed();
+    joint_key = op_->JointKey();
+  }
+  if (joint_key != 0) {
+    // joint jog of J1 (section 4.2: "each joint at a time") under its speed limit and range; the
+    // XYZ jog then keeps the orientation the swing left
+    jog_time_s_ += config_.period_s;
+    const JointLimits& lim = view.Info().limits;
+    const double dq = joint_key * std::min(op_->JointSpeed(), config_.speed_margin * lim.max_speed_rad_s[0]) * config_.period_s;
+    if (q_cmd_[0] + dq >= lim.lower_rad[0] && q_cmd_[0] + dq <= lim.upper_rad[0]) {
+      q_cmd_[0] += dq;
+      cmd_.SetJoints(q_cmd_);
+      const mjtNum* xm = cmd_.Data()->site_xmat + 9 * tcp;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) R_hold_(r, c) = xm[3 * r + c];
+    } else {
+      ++range_stops_;
+      if (ctx.events) ctx.events->Add(now, "jog_range_stop", name_, "J1 would leave its range");
+    }
   }
   if (!keys.isZero()) {
     jog_time_s_ += config_.period_s;
@@ -93,6 +112,7 @@ PluginStatus JogPlugin::Update(TickContext& ctx) {
 void JogPlugin::ReportMetrics(std::map<std::string, double>& metrics) const {
   metrics[name_ + ".key_presses"] = device_ ? static_cast<double>(device_presses_) : op_->KeyPresses();
   metrics[name_ + ".jog_time_s"] = jog_time_s_;
+  metrics[name_ + ".joint_presses"] = device_ ? 0.0 : op_->JointPresses();
   metrics[name_ + ".range_stops"] = static_cast<double>(range_stops_);
   metrics[name_ + ".targets_done"] = op_->TargetsDone();
 }

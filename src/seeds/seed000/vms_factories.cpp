@@ -130,6 +130,12 @@ std::unique_ptr<Plugin> MakeJog(const PluginSpec& spec, TrialContext& ctx) {
   p.Number("target_tolerance_m", task.target_tolerance_m, 1e-4, 0.1);
   p.Number("via_tolerance_m", task.via_tolerance_m, 1e-4, 0.5);
   p.Number("still_speed_m_s", task.still_speed_m_s, 0, 1.0);
+  std::string strategy = "xyz";
+  p.Choice("strategy", strategy, {"xyz", "joint_swing"});
+  task.joint_swing = strategy == "joint_swing";
+  double joint_deg_s = RadToDeg(task.joint_speed_rad_s);
+  p.Number("joint_speed_deg_s", joint_deg_s, 0.1, 360);
+  task.joint_speed_rad_s = DegToRad(joint_deg_s);
   const vms::HumanParams hp = ReadSubject(p, nullptr);
   // the subject's own margin unless the scenario fixes one
   task.clearance_m = hp.obstacle_margin_m;
