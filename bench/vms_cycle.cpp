@@ -93,7 +93,10 @@ void VmsCycle(benchmark::State& state) {
   RobotView view(s.m.get());
   VecX q0, qd0;
   view.ReadJoints(s.d.get(), q0, qd0);
-  vms::VmsPlugin vms_plugin("vms", {}, s.m.get(), &port, &hand, q0);
+  vms::VmsPluginConfig config;
+  config.rotation_follows_view = false;  // eq. 3.1 with the identity rotation: CirclingHand's calibration
+  config.feedback = vms::VmsFeedback::kResync;  // the cases' form (NullPort reports a fixed theta)
+  vms::VmsPlugin vms_plugin("vms", config, s.m.get(), &port, &hand, q0);
   vms::TaskMonitor mon("task", {}, s.m.get());
   TickContext ctx{s.m.get(), s.d.get(), 0, 0, kCycleS, nullptr};
   for (auto _ : state) {
