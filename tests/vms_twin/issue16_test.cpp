@@ -76,17 +76,30 @@ struct FeedbackRun {
   Vec3 tip_end = Vec3::Zero();
 };
 
-FeedbackRun RunFeedback(VmsFeedback mode, int delay, int cycles) {
+// the positioning scene at its start: model, data, the arm's joints and a plugin config with the
+// robot's limits
+struct SceneStart {
   ModelPtr model = LoadModel(kPositioningScene);
   DataPtr d = MakeData(model.get());
-  mj_forward(model.get(), d.get());
-  RobotView view(model.get());
-  VecX q0, qd0;
-  view.ReadJoints(d.get(), q0, qd0);
+  VecX q0;
   VmsPluginConfig c;
+  SceneStart() {
+    mj_forward(model.get(), d.get());
+    RobotView view(model.get());
+    VecX qd0;
+    view.ReadJoints(d.get(), q0, qd0);
+    c.vms.limits = view.Info().limits;
+  }
+};
+
+FeedbackRun RunFeedback(VmsFeedback mode, int delay, int cycles) {
+  SceneStart start;
+  const ModelPtr& model = start.model;
+  DataPtr& d = start.d;
+  const VecX& q0 = start.q0;
+  VmsPluginConfig& c = start.c;
   c.feedback = mode;
   c.rotation_follows_view = false;
-  c.vms.limits = view.Info().limits;
   VirtualRobotKinematics k(model.get());
   Puller hand(c.p_Tracker_hand_init_m[1] + (k.TcpWorld() - c.p_World_hand_init_m[1]) / c.hand_scale);
   EchoRobot port(model.get(), q0, delay);
@@ -235,14 +248,11 @@ TEST(EndpointNoise, StandardDeviationsFollowSchmidtsLawAlongAndHalfAcross) {
 TEST(Eq31, TheHandMapTurnsWithTheViewpoint) {
   // eq. 3.1's rotation is E_view's: moving the real hand toward the display (tracker +y) moves the
   // virtual hand along the gaze direction (E_view's y), right (+x) along E_view's x
-  ModelPtr model = LoadModel(kPositioningScene);
-  DataPtr d = MakeData(model.get());
-  mj_forward(model.get(), d.get());
-  RobotView view(model.get());
-  VecX q0, qd0;
-  view.ReadJoints(d.get(), q0, qd0);
-  VmsPluginConfig c;
-  c.vms.limits = view.Info().limits;
+  SceneStart start;
+  const ModelPtr& model = start.model;
+  DataPtr& d = start.d;
+  const VecX& q0 = start.q0;
+  const VmsPluginConfig& c = start.c;
   const Pose X_view = CameraPose(c.viewpoint.X_World_Gaze, c.viewpoint.initial);
   class Still : public OperatorDevice {
    public:
