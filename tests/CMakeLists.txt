@@ -53,6 +53,9 @@ if(TARGET tests_devices AND TELETWIN_OPENXR_INCLUDE)
   target_include_directories(teletwin_test_xr_runtime PRIVATE ${TELETWIN_OPENXR_INCLUDE})
   add_dependencies(tests_devices teletwin_test_xr_runtime)
   target_compile_definitions(tests_devices PRIVATE TELETWIN_TEST_XR_RUNTIME="$<TARGET_FILE:teletwin_test_xr_runtime>")
+  # its session with graphics runs under a private Xvfb (GLX through Mesa)
+  find_program(TELETWIN_XVFB Xvfb REQUIRED)
+  target_compile_definitions(tests_devices PRIVATE TELETWIN_XVFB="${TELETWIN_XVFB}")
 endif()
 
 # the installed package works for a user's own CMake project

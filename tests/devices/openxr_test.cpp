@@ -1,14 +1,24 @@
 // The OpenXR driver through Debian's loader against the tests' minimal runtime (registered with
-// XR_RUNTIME_JSON): instance, headless session, the Vive profile's actions, poses and inputs into
-// the frame; a stopped session is a fault; a missing runtime is an error naming XR_RUNTIME_JSON.
+// XR_RUNTIME_JSON): instance, headless session (preferred where offered), the Vive profile's
+// actions, poses and inputs into the frame; a stopped session is a fault; a missing runtime is an
+// error naming XR_RUNTIME_JSON. A runtime without headless gets a session with OpenGL graphics,
+// run under a private Xvfb: the frame loop advances on the driver's thread while Read stays
+// short, the images carry the clear colour, the poses arrive, and the session ends the way the
+// spec says (xrRequestExitSession, STOPPING, xrEndSession); without DISPLAY, or with neither
+// extension offered, a clear error.
 
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <fstream>
+#include <optional>
 
+#include "common/xvfb.h"
 #include "devices/drivers/openxr_device.h"
 #include "tests/devices/device_test_support.h"
+#include "tests/devices/xr_runtime/test_runtime.h"
 
 namespace teletwin {
 namespace {
@@ -23,6 +33,56 @@ std::string Manifest(const TempDir& dir, const std::string& library) {
   return p;
 }
 
+// the test runtime's controls, through dlopen of the library the loader opens
+struct Runtime {
+  void* lib = dlopen(TELETWIN_TEST_XR_RUNTIME, RTLD_NOW);
+  TeletwinXrTestOffer offer = Sym<TeletwinXrTestOffer>("teletwin_xr_test_offer");
+  TeletwinXrTestSetFramePeriod set_frame_period = Sym<TeletwinXrTestSetFramePeriod>("teletwin_xr_test_set_frame_period");
+  TeletwinXrTestGetStats get_stats = Sym<TeletwinXrTestGetStats>("teletwin_xr_test_stats");
+  void (*set_grip)(int, const float*, const float*, int) = Sym<void (*)(int, const float*, const float*, int)>("teletwin_xr_test_set_grip");
+  void (*set_head)(const float*) = Sym<void (*)(const float*)>("teletwin_xr_test_set_head");
+  ~Runtime() {
+    if (lib) dlclose(lib);
+  }
+  bool Ok() const { return lib && offer && set_frame_period && get_stats && set_grip && set_head; }
+  TeletwinXrTestStats Stats() const {
+    TeletwinXrTestStats st{};
+    get_stats(&st);
+    return st;
+  }
+  template <typename F>
+  F Sym(const char* name) const {
+    return lib ? reinterpret_cast<F>(dlsym(lib, name)) : nullptr;
+  }
+};
+
+// DISPLAY set (or unset) for one test, restored after
+class DisplayEnv {
+ public:
+  explicit DisplayEnv(const std::optional<std::string>& value) {
+    if (const char* d = std::getenv("DISPLAY")) saved_ = d;
+    if (value) setenv("DISPLAY", value->c_str(), 1);
+    else unsetenv("DISPLAY");
+  }
+  ~DisplayEnv() {
+    if (saved_) setenv("DISPLAY", saved_->c_str(), 1);
+    else unsetenv("DISPLAY");
+  }
+
+ private:
+  std::optional<std::string> saved_;
+};
+
+// the message of the error constructing the driver throws ("" if it does not throw)
+std::string OpenError(const OpenXrConfig& c) {
+  try {
+    OpenXrDevice d(c, nullptr);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(OpenXr, ViveControllersAndHeadsetThroughTheLoader) {
   ASSERT_TRUE(OpenXrAvailable()) << "built without the OpenXR loader (deps: libopenxr-dev)";
   TempDir dir;
@@ -35,6 +95,9 @@ TEST(OpenXr, ViveControllersAndHeadsetThroughTheLoader) {
   auto set_inputs = reinterpret_cast<void (*)(int, float, float, float, int, int, int)>(dlsym(rt, "teletwin_xr_test_set_inputs"));
   auto stop = reinterpret_cast<void (*)()>(dlsym(rt, "teletwin_xr_test_stop"));
   ASSERT_TRUE(set_grip && set_head && set_inputs && stop);
+  Runtime controls;
+  ASSERT_TRUE(controls.Ok());
+  controls.offer(1, 1);  // both offered: headless is preferred (nothing to draw)
   const float pr[3] = {0.3f, 1.1f, -0.4f}, ql[4] = {0.70710678f, 0, 0.70710678f, 0}, pl[3] = {-0.2f, 1.0f, -0.3f}, q1[4] = {1, 0, 0, 0};
   const float ph[3] = {0, 1.7f, 0};
   set_grip(1, pr, q1, 1);
@@ -75,7 +138,144 @@ TEST(OpenXr, ViveControllersAndHeadsetThroughTheLoader) {
   ASSERT_TRUE(WaitFor(5, [&] { return d.Read(0, f) == DeviceStatus::kFault; }));
   EXPECT_GE(events.Count("device_lost"), 1u);
   EXPECT_EQ(events.Count("device_timeout"), 1u);
+  EXPECT_EQ(d.FramesSubmitted(), 0u);
+  const TeletwinXrTestStats st = controls.Stats();
+  EXPECT_EQ(st.requirements_calls, 0);
+  EXPECT_EQ(st.gl_sessions, 0);
+  EXPECT_EQ(st.errors, 0) << st.first_error;
   dlclose(rt);
+}
+
+// a runtime like SteamVR or Monado with its compositor: no XR_MND_headless, OpenGL offered
+TEST(OpenXr, AGraphicsSessionRunsItsFrameLoopOnItsOwnThread) {
+  ASSERT_TRUE(OpenXrAvailable());
+  test::Xvfb x(TELETWIN_XVFB);
+  ASSERT_FALSE(x.Display().empty()) << "Xvfb did not start";
+  DisplayEnv display(x.Display());
+  TempDir dir;
+  setenv("XR_RUNTIME_JSON", Manifest(dir, TELETWIN_TEST_XR_RUNTIME).c_str(), 1);
+  Runtime rt;
+  ASSERT_TRUE(rt.Ok());
+  rt.offer(0, 1);
+  // a slow display (20 Hz): a Read that waited on the frame loop would take tens of ms
+  constexpr double kFramePeriodS = 0.05;
+  constexpr double kReadBoundS = 0.02;  // far above a Read's own cost, under half a frame period
+  rt.set_frame_period(kFramePeriodS);
+  const float pr[3] = {0.3f, 1.1f, -0.4f}, q1[4] = {1, 0, 0, 0}, ph[3] = {0.1f, 1.6f, 0.2f};
+  rt.set_grip(1, pr, q1, 1);
+  rt.set_grip(0, pr, q1, 1);
+  rt.set_head(ph);
+  EventLog events;
+  OpenXrConfig c;
+  c.timeout_s = 0.5;
+  double end_s = 0;
+  {
+    OpenXrDevice d(c, &events);
+    EXPECT_FALSE(d.Headless());
+    EXPECT_FALSE(d.GlDescription().empty());
+    // focused only once frames are submitted (as a compositor does): the poses then arrive
+    OperatorFrame f;
+    ASSERT_TRUE(WaitFor(5, [&] { return d.Read(0, f) == DeviceStatus::kOk; })) << rt.Stats().first_error;
+    ASSERT_TRUE(f.Valid(Tracked::kRightHand) && f.Valid(Tracked::kHead));
+    EXPECT_NEAR(f.Point(Tracked::kRightHand).translation().x(), 0.3, 1e-6);
+    EXPECT_NEAR(f.Point(Tracked::kHead).translation().y(), 1.6, 1e-6);
+    // the frame loop advances while Read stays short
+    const uint64_t f0 = d.FramesSubmitted();
+    double longest_read_s = 0;
+    int reads = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.5 && reads < 100000) {
+      const auto r0 = std::chrono::steady_clock::now();
+      EXPECT_EQ(d.Read(0, f), DeviceStatus::kOk);
+      longest_read_s = std::max(longest_read_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count());
+      ++reads;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    EXPECT_LT(longest_read_s, kReadBoundS) << reads << " reads";
+    ASSERT_TRUE(WaitFor(5, [&] { return d.FramesSubmitted() >= f0 + 5; })) << d.FramesSubmitted() << " frames";
+    std::map<std::string, double> m;
+    d.ReportMetrics(m);
+    EXPECT_GE(m["operator.frames"], 5.0);
+    EXPECT_EQ(m["operator.frame_errors"], 0.0);
+    const TeletwinXrTestStats st = rt.Stats();
+    EXPECT_EQ(st.requirements_calls, 1);
+    EXPECT_EQ(st.gl_sessions, 1);
+    EXPECT_GE(st.layers, 5);
+    EXPECT_EQ(st.swapchains_live, 2);  // one per eye
+    // the images carry the clear colour (RGBA8 of kOpenXrClearRgba, rounded)
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(st.pixel[i], std::lround(kOpenXrClearRgba[i] * 255), 1) << "channel " << i;
+    const auto e0 = std::chrono::steady_clock::now();
+    // the device goes out of scope: the session ends
+    end_s = -std::chrono::duration<double>(e0.time_since_epoch()).count();
+  }
+  end_s += std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  EXPECT_LT(end_s, kOpenXrExitWaitS);  // the runtime said STOPPING: no wait for the deadline
+  const TeletwinXrTestStats st = rt.Stats();
+  EXPECT_EQ(st.exit_requests, 1);
+  EXPECT_EQ(st.ended_at_stopping, 1);
+  EXPECT_EQ(st.sessions_destroyed, 1);
+  EXPECT_EQ(st.swapchains_live, 0);
+  EXPECT_EQ(st.errors, 0) << st.first_error;
+  EXPECT_EQ(events.Count("device_lost"), 0u);
+}
+
+TEST(OpenXr, AGraphicsSessionWithoutDisplayNamesDisplay) {
+  DisplayEnv display(std::nullopt);
+  TempDir dir;
+  setenv("XR_RUNTIME_JSON", Manifest(dir, TELETWIN_TEST_XR_RUNTIME).c_str(), 1);
+  Runtime rt;
+  ASSERT_TRUE(rt.Ok());
+  rt.offer(0, 1);
+  const std::string e = OpenError(OpenXrConfig{});
+  EXPECT_NE(e.find("DISPLAY is not set"), std::string::npos) << e;
+  EXPECT_NE(e.find("XR_MND_headless"), std::string::npos) << e;
+  EXPECT_EQ(rt.Stats().gl_sessions, 0);
+}
+
+TEST(OpenXr, ARuntimeWithNeitherHeadlessNorOpenGlIsAClearError) {
+  TempDir dir;
+  setenv("XR_RUNTIME_JSON", Manifest(dir, TELETWIN_TEST_XR_RUNTIME).c_str(), 1);
+  Runtime rt;
+  ASSERT_TRUE(rt.Ok());
+  rt.offer(0, 0);
+  const std::string e = OpenError(OpenXrConfig{});
+  EXPECT_NE(e.find("neither XR_MND_headless"), std::string::npos) << e;
+  EXPECT_NE(e.find("XR_KHR_opengl_enable"), std::string::npos) << e;
+  EXPECT_NE(e.find("teletwin test runtime"), std::string::npos) << e;
+}
+
+// an injected context whose binding misses its context handle: the runtime refuses the session
+// (as real runtimes do) and the driver's error names the call
+TEST(OpenXr, ABindingWithANullFieldIsRefused) {
+  test::Xvfb x(TELETWIN_XVFB);
+  ASSERT_FALSE(x.Display().empty()) << "Xvfb did not start";
+  DisplayEnv display(x.Display());
+  TempDir dir;
+  setenv("XR_RUNTIME_JSON", Manifest(dir, TELETWIN_TEST_XR_RUNTIME).c_str(), 1);
+  Runtime rt;
+  ASSERT_TRUE(rt.Ok());
+  rt.offer(0, 1);
+  struct NoContextHandle : XrGlContext {
+    std::unique_ptr<XrGlContext> real = MakeGlxContext();
+    void MakeCurrent() override { real->MakeCurrent(); }
+    XrGlBinding Binding() const override {
+      XrGlBinding b = real->Binding();
+      b.glx_context = nullptr;
+      return b;
+    }
+    int GlVersion() const override { return real->GlVersion(); }
+    std::string Describe() const override { return real->Describe(); }
+    void ClearImage(uint32_t t, int w, int h, const float c[4]) override { real->ClearImage(t, w, h, c); }
+  };
+  OpenXrConfig c;
+  c.make_gl_context = [] { return std::make_unique<NoContextHandle>(); };
+  const std::string e = OpenError(c);
+  EXPECT_NE(e.find("xrCreateSession (OpenGL, Xlib binding)"), std::string::npos) << e;
+  const TeletwinXrTestStats st = rt.Stats();
+  EXPECT_EQ(st.requirements_calls, 1);
+  EXPECT_EQ(st.gl_sessions, 0);
+  EXPECT_EQ(st.errors, 1);
+  EXPECT_NE(std::string(st.first_error).find("null field"), std::string::npos) << st.first_error;
 }
 
 TEST(OpenXr, AMissingRuntimeNamesXrRuntimeJson) {

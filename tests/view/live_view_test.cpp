@@ -28,6 +28,7 @@
 #include "render/renderer.h"
 #include "scenario/trial.h"
 #include "scenario/video_capture.h"
+#include "common/xvfb.h"
 #include "view/x_session.h"
 
 namespace teletwin {
@@ -49,45 +50,9 @@ fs::path TestDir(const std::string& name) {
   return dir;
 }
 
-// a private Xvfb; it picks a free display number itself (-displayfd)
-class Xvfb {
- public:
-  Xvfb() {
-    int fds[2];
-    if (pipe(fds) != 0) return;
-    pid_ = fork();
-    if (pid_ == 0) {
-      close(fds[0]);
-      const std::string fd = std::to_string(fds[1]);
-      execl(TELETWIN_XVFB, "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x1024x24", "-nolisten", "tcp",
-            static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    close(fds[1]);
-    std::string number;
-    const auto t0 = Clock::now();
-    while (Since(t0) < kXvfbStartS && number.find('\n') == std::string::npos) {
-      pollfd p{fds[0], POLLIN, 0};
-      if (poll(&p, 1, 100) <= 0) continue;
-      char buf[32];
-      const ssize_t n = read(fds[0], buf, sizeof buf);
-      if (n <= 0) break;
-      number.append(buf, static_cast<size_t>(n));
-    }
-    close(fds[0]);
-    if (number.find('\n') != std::string::npos) display_ = ":" + number.substr(0, number.find('\n'));
-  }
-  ~Xvfb() {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  const std::string& Display() const { return display_; }
-
- private:
-  pid_t pid_ = -1;
-  std::string display_;
+// a private Xvfb (tests/common/xvfb.h)
+struct Xvfb : test::Xvfb {
+  Xvfb() : test::Xvfb(TELETWIN_XVFB, kXvfbStartS) {}
 };
 
 // teletwin as a child process, its output in a log file

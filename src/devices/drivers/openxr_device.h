@@ -2,11 +2,19 @@
 // HTC Vive and other headsets and controllers through OpenXR (`operator.driver: openxr`), with
 // whatever runtime the user has (the loader finds it through XR_RUNTIME_JSON or the active
 // runtime's manifest): an instance (XR_KHR_convert_timespec_time, and XR_MND_headless where the
-// runtime offers it: teletwin draws nothing into the headset), the system, a session, one action
-// set `teletwin` with the Vive controller profile's grip and aim poses, trigger, squeeze, menu and
-// trackpad bound for both hands, and the headset (VIEW space) in the STAGE space (LOCAL when the
-// runtime has no stage). Each Read polls the runtime's events (the session is begun when READY),
-// syncs the actions and locates the spaces at the monotonic clock's now.
+// runtime offers it, else XR_KHR_opengl_enable), the system, a session, one action set `teletwin`
+// with the Vive controller profile's grip and aim poses, trigger, squeeze, menu and trackpad bound
+// for both hands, and the headset (VIEW space) in the STAGE space (LOCAL when the runtime has no
+// stage).
+// Headless session: each Read polls the runtime's events (the session is begun when READY).
+// Session with graphics (runtimes such as SteamVR, or Monado with its compositor): the driver's
+// own frame thread owns a GL context (XrGlContext, GLX by default), checks
+// xrGetOpenGLGraphicsRequirementsKHR, creates the session with the Xlib binding and one swapchain
+// per view, polls the events and runs the frame loop (xrWaitFrame, xrBeginFrame, each eye's image
+// cleared to kOpenXrClearRgba, a projection layer, xrEndFrame), so Read never waits on the
+// runtime's frame pacing. Either way Read syncs the actions and locates the spaces at the
+// monotonic clock's now. At the end the driver asks the runtime to exit (xrRequestExitSession)
+// and ends the session when it says STOPPING (bounded by kOpenXrExitWaitS).
 // Frame: head, left_hand, right_hand poses (grip) in the stage frame (m), trigger_left/right,
 // kButtonLeftMenu/kButtonRightMenu, squeeze as kButtonDevice0 (left) / << 1 (right), trackpad
 // click << 2 / << 3, trackpad x, y of the right hand in axes[0], axes[1], of the left in axes[2],
@@ -17,6 +25,7 @@
 #include <string>
 
 #include "core/event_log.h"
+#include "devices/drivers/xr_gl_context.h"
 #include "devices/operator_device.h"
 
 namespace teletwin {
@@ -24,7 +33,15 @@ namespace teletwin {
 struct OpenXrConfig {
   std::string application = "teletwin";
   double timeout_s = 0.25;   // a session not focused (or lost) for longer than this is a fault
+  // the GL context of a session with graphics, made on the driver's frame thread (empty: GLX on
+  // DISPLAY, MakeGlxContext)
+  XrGlContextFactory make_gl_context;
 };
+
+// what a session with graphics shows in the headset: each eye cleared to this (linear RGBA)
+inline constexpr float kOpenXrClearRgba[4] = {0.25f, 0.5f, 0.75f, 1.0f};
+// the longest the driver waits for the runtime's STOPPING after xrRequestExitSession (s)
+inline constexpr double kOpenXrExitWaitS = 2.0;
 
 // true when teletwin was built with the OpenXR loader
 bool OpenXrAvailable();
@@ -42,6 +59,10 @@ class OpenXrDevice : public OperatorDevice {
   // the runtime's name, as xrGetInstanceProperties reports it
   const std::string& RuntimeName() const;
   bool Headless() const;
+  // frames submitted with xrEndFrame (0 in a headless session)
+  uint64_t FramesSubmitted() const;
+  // the GL context's renderer and version ("" in a headless session)
+  std::string GlDescription() const;
 
  private:
   struct Impl;
