@@ -39,7 +39,8 @@ class Xvfb {
       number.append(buf, static_cast<size_t>(n));
     }
     close(fds[0]);
-    if (number.find('\n') != std::string::npos) display_ = ":" + number.substr(0, number.find('\n'));
+    // (append, not ":" + substr: GCC 12 warns falsely about the latter, -Wrestrict)
+    if (const size_t end = number.find('\n'); end != std::string::npos) display_.assign(":").append(number, 0, end);
   }
   ~Xvfb() {
     if (pid_ > 0) {

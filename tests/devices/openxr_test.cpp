@@ -168,47 +168,47 @@ TEST(OpenXr, AGraphicsSessionRunsItsFrameLoopOnItsOwnThread) {
   EventLog events;
   OpenXrConfig c;
   c.timeout_s = 0.5;
-  double end_s = 0;
-  {
-    OpenXrDevice d(c, &events);
-    EXPECT_FALSE(d.Headless());
-    EXPECT_FALSE(d.GlDescription().empty());
-    // focused only once frames are submitted (as a compositor does): the poses then arrive
-    OperatorFrame f;
-    ASSERT_TRUE(WaitFor(5, [&] { return d.Read(0, f) == DeviceStatus::kOk; })) << rt.Stats().first_error;
-    ASSERT_TRUE(f.Valid(Tracked::kRightHand) && f.Valid(Tracked::kHead));
-    EXPECT_NEAR(f.Point(Tracked::kRightHand).translation().x(), 0.3, 1e-6);
-    EXPECT_NEAR(f.Point(Tracked::kHead).translation().y(), 1.6, 1e-6);
-    // the frame loop advances while Read stays short
-    const uint64_t f0 = d.FramesSubmitted();
-    double longest_read_s = 0;
-    int reads = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.5 && reads < 100000) {
-      const auto r0 = std::chrono::steady_clock::now();
-      EXPECT_EQ(d.Read(0, f), DeviceStatus::kOk);
-      longest_read_s = std::max(longest_read_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count());
-      ++reads;
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    EXPECT_LT(longest_read_s, kReadBoundS) << reads << " reads";
-    ASSERT_TRUE(WaitFor(5, [&] { return d.FramesSubmitted() >= f0 + 5; })) << d.FramesSubmitted() << " frames";
-    std::map<std::string, double> m;
-    d.ReportMetrics(m);
-    EXPECT_GE(m["operator.frames"], 5.0);
-    EXPECT_EQ(m["operator.frame_errors"], 0.0);
-    const TeletwinXrTestStats st = rt.Stats();
-    EXPECT_EQ(st.requirements_calls, 1);
-    EXPECT_EQ(st.gl_sessions, 1);
-    EXPECT_GE(st.layers, 5);
-    EXPECT_EQ(st.swapchains_live, 2);  // one per eye
-    // the images carry the clear colour (RGBA8 of kOpenXrClearRgba, rounded)
-    for (int i = 0; i < 4; ++i) EXPECT_NEAR(st.pixel[i], std::lround(kOpenXrClearRgba[i] * 255), 1) << "channel " << i;
-    const auto e0 = std::chrono::steady_clock::now();
-    // the device goes out of scope: the session ends
-    end_s = -std::chrono::duration<double>(e0.time_since_epoch()).count();
+  auto device = std::make_unique<OpenXrDevice>(c, &events);
+  OpenXrDevice& d = *device;
+  EXPECT_FALSE(d.Headless());
+  EXPECT_FALSE(d.GlDescription().empty());
+  // focused only once frames are submitted (as a compositor does): the poses then arrive
+  OperatorFrame f;
+  ASSERT_TRUE(WaitFor(5, [&] { return d.Read(0, f) == DeviceStatus::kOk; })) << rt.Stats().first_error;
+  ASSERT_TRUE(f.Valid(Tracked::kRightHand) && f.Valid(Tracked::kHead));
+  EXPECT_NEAR(f.Point(Tracked::kRightHand).translation().x(), 0.3, 1e-6);
+  EXPECT_NEAR(f.Point(Tracked::kHead).translation().y(), 1.6, 1e-6);
+  // the frame loop advances while Read stays short
+  const uint64_t f0 = d.FramesSubmitted();
+  double longest_read_s = 0;
+  int reads = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.5 && reads < 100000) {
+    const auto r0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(d.Read(0, f), DeviceStatus::kOk);
+    longest_read_s = std::max(longest_read_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count());
+    ++reads;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  end_s += std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  EXPECT_LT(longest_read_s, kReadBoundS) << reads << " reads";
+  RecordProperty("longest_read_us", static_cast<int>(longest_read_s * 1e6));
+  RecordProperty("reads", reads);
+  ASSERT_TRUE(WaitFor(5, [&] { return d.FramesSubmitted() >= f0 + 5; })) << d.FramesSubmitted() << " frames";
+  std::map<std::string, double> m;
+  d.ReportMetrics(m);
+  EXPECT_GE(m["operator.frames"], 5.0);
+  EXPECT_EQ(m["operator.frame_errors"], 0.0);
+  const TeletwinXrTestStats running = rt.Stats();
+  EXPECT_EQ(running.requirements_calls, 1);
+  EXPECT_EQ(running.gl_sessions, 1);
+  EXPECT_GE(running.layers, 5);
+  EXPECT_EQ(running.swapchains_live, 2);  // one per eye
+  // the images carry the clear colour (RGBA8 of kOpenXrClearRgba, rounded)
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(running.pixel[i], std::lround(kOpenXrClearRgba[i] * 255), 1) << "channel " << i;
+  // the end of the trial: the session ends
+  const auto e0 = std::chrono::steady_clock::now();
+  device.reset();
+  const double end_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();
   EXPECT_LT(end_s, kOpenXrExitWaitS);  // the runtime said STOPPING: no wait for the deadline
   const TeletwinXrTestStats st = rt.Stats();
   EXPECT_EQ(st.exit_requests, 1);
