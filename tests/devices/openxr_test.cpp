@@ -83,6 +83,23 @@ std::string OpenError(const OpenXrConfig& c) {
   return "";
 }
 
+// the test runtime registered with XR_RUNTIME_JSON, offering what the test chooses
+struct RegisteredRuntime {
+  TempDir dir;
+  Runtime rt;
+  RegisteredRuntime(int headless, int opengl) {
+    setenv("XR_RUNTIME_JSON", Manifest(dir, TELETWIN_TEST_XR_RUNTIME).c_str(), 1);
+    if (rt.Ok()) rt.offer(headless, opengl);
+  }
+};
+// and a private Xvfb as DISPLAY, for a session with graphics
+struct RuntimeOnXvfb {
+  test::Xvfb x{TELETWIN_XVFB};
+  DisplayEnv display{x.Display()};
+  RegisteredRuntime registered{0, 1};
+  Runtime& rt = registered.rt;
+};
+
 TEST(OpenXr, ViveControllersAndHeadsetThroughTheLoader) {
   ASSERT_TRUE(OpenXrAvailable()) << "built without the OpenXR loader (deps: libopenxr-dev)";
   TempDir dir;
@@ -149,14 +166,10 @@ TEST(OpenXr, ViveControllersAndHeadsetThroughTheLoader) {
 // a runtime like SteamVR or Monado with its compositor: no XR_MND_headless, OpenGL offered
 TEST(OpenXr, AGraphicsSessionRunsItsFrameLoopOnItsOwnThread) {
   ASSERT_TRUE(OpenXrAvailable());
-  test::Xvfb x(TELETWIN_XVFB);
-  ASSERT_FALSE(x.Display().empty()) << "Xvfb did not start";
-  DisplayEnv display(x.Display());
-  TempDir dir;
-  setenv("XR_RUNTIME_JSON", Manifest(dir, TELETWIN_TEST_XR_RUNTIME).c_str(), 1);
-  Runtime rt;
-  ASSERT_TRUE(rt.Ok());
-  rt.offer(0, 1);
+  RuntimeOnXvfb setup;
+  ASSERT_FALSE(setup.x.Display().empty()) << "Xvfb did not start";
+  ASSERT_TRUE(setup.rt.Ok());
+  Runtime& rt = setup.rt;
   // a slow display (20 Hz): a Read that waited on the frame loop would take tens of ms
   constexpr double kFramePeriodS = 0.05;
   constexpr double kReadBoundS = 0.02;  // far above a Read's own cost, under half a frame period
@@ -193,6 +206,7 @@ TEST(OpenXr, AGraphicsSessionRunsItsFrameLoopOnItsOwnThread) {
   EXPECT_LT(longest_read_s, kReadBoundS) << reads << " reads";
   RecordProperty("longest_read_us", static_cast<int>(longest_read_s * 1e6));
   RecordProperty("reads", reads);
+  RecordProperty("gl", d.GlDescription());
   ASSERT_TRUE(WaitFor(5, [&] { return d.FramesSubmitted() >= f0 + 5; })) << d.FramesSubmitted() << " frames";
   std::map<std::string, double> m;
   d.ReportMetrics(m);
@@ -221,11 +235,9 @@ TEST(OpenXr, AGraphicsSessionRunsItsFrameLoopOnItsOwnThread) {
 
 TEST(OpenXr, AGraphicsSessionWithoutDisplayNamesDisplay) {
   DisplayEnv display(std::nullopt);
-  TempDir dir;
-  setenv("XR_RUNTIME_JSON", Manifest(dir, TELETWIN_TEST_XR_RUNTIME).c_str(), 1);
-  Runtime rt;
-  ASSERT_TRUE(rt.Ok());
-  rt.offer(0, 1);
+  RegisteredRuntime registered(0, 1);
+  ASSERT_TRUE(registered.rt.Ok());
+  Runtime& rt = registered.rt;
   const std::string e = OpenError(OpenXrConfig{});
   EXPECT_NE(e.find("DISPLAY is not set"), std::string::npos) << e;
   EXPECT_NE(e.find("XR_MND_headless"), std::string::npos) << e;
@@ -233,28 +245,25 @@ TEST(OpenXr, AGraphicsSessionWithoutDisplayNamesDisplay) {
 }
 
 TEST(OpenXr, ARuntimeWithNeitherHeadlessNorOpenGlIsAClearError) {
-  TempDir dir;
-  setenv("XR_RUNTIME_JSON", Manifest(dir, TELETWIN_TEST_XR_RUNTIME).c_str(), 1);
-  Runtime rt;
-  ASSERT_TRUE(rt.Ok());
-  rt.offer(0, 0);
+  RegisteredRuntime registered(0, 0);
+  ASSERT_TRUE(registered.rt.Ok());
+  Runtime& rt = registered.rt;
   const std::string e = OpenError(OpenXrConfig{});
   EXPECT_NE(e.find("neither XR_MND_headless"), std::string::npos) << e;
   EXPECT_NE(e.find("XR_KHR_opengl_enable"), std::string::npos) << e;
   EXPECT_NE(e.find("teletwin test runtime"), std::string::npos) << e;
+  // refused before any session: nothing for the runtime to refuse
+  EXPECT_EQ(rt.Stats().requirements_calls, 0);
+  EXPECT_EQ(rt.Stats().errors, 0) << rt.Stats().first_error;
 }
 
 // an injected context whose binding misses its context handle: the runtime refuses the session
 // (as real runtimes do) and the driver's error names the call
 TEST(OpenXr, ABindingWithANullFieldIsRefused) {
-  test::Xvfb x(TELETWIN_XVFB);
-  ASSERT_FALSE(x.Display().empty()) << "Xvfb did not start";
-  DisplayEnv display(x.Display());
-  TempDir dir;
-  setenv("XR_RUNTIME_JSON", Manifest(dir, TELETWIN_TEST_XR_RUNTIME).c_str(), 1);
-  Runtime rt;
-  ASSERT_TRUE(rt.Ok());
-  rt.offer(0, 1);
+  RuntimeOnXvfb setup;
+  ASSERT_FALSE(setup.x.Display().empty()) << "Xvfb did not start";
+  ASSERT_TRUE(setup.rt.Ok());
+  Runtime& rt = setup.rt;
   struct NoContextHandle : XrGlContext {
     std::unique_ptr<XrGlContext> real = MakeGlxContext();
     void MakeCurrent() override { real->MakeCurrent(); }
