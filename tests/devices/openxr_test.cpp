@@ -17,6 +17,8 @@
 
 #include "common/xvfb.h"
 #include "devices/drivers/openxr_device.h"
+#include "scenario/scenario.h"
+#include "scenario/trial.h"
 #include "tests/devices/device_test_support.h"
 #include "tests/devices/xr_runtime/test_runtime.h"
 
@@ -231,6 +233,41 @@ TEST(OpenXr, AGraphicsSessionRunsItsFrameLoopOnItsOwnThread) {
   EXPECT_EQ(st.swapchains_live, 0);
   EXPECT_EQ(st.errors, 0) << st.first_error;
   EXPECT_EQ(events.Count("device_lost"), 0u);
+}
+
+// seed 003's pick and place with a person at a Vive through a runtime that needs graphics: the
+// scenario as CI runs it, its operator map replaced by the driver (`--set 'operator={driver:
+// openxr}'`: a scenario names a model or a driver, not both), one second paced
+TEST(OpenXr, Seed003RunsWithAGraphicsSession) {
+  RuntimeOnXvfb setup;
+  ASSERT_FALSE(setup.x.Display().empty()) << "Xvfb did not start";
+  ASSERT_TRUE(setup.rt.Ok());
+  unsetenv("TELETWIN_DATA_DIR");
+  const float pr[3] = {0.3f, 1.1f, -0.4f}, q1[4] = {1, 0, 0, 0};
+  setup.rt.set_grip(1, pr, q1, 1);
+  setup.rt.set_grip(0, pr, q1, 1);
+  const ScenarioConfig s = LoadScenario(DataPath("scenarios/vr_pick_place_a.yaml"),
+                                        {"duration_s=1.0", "operator={driver: openxr}", "expect_termination=any"});
+  TrialResult r;
+  {
+    Trial trial(s);
+    r = trial.Run();
+  }
+  // the whole second without an operator fault; the task's monitor then says its time ran out
+  // (nobody carried the cube)
+  EXPECT_EQ(r.outcome.reason, "failed:task") << r.outcome.detail;
+  EXPECT_EQ(r.outcome.detail, "timeout");
+  EXPECT_GT(r.metrics.at("operator.samples"), 0);
+  // at the runtime's 90 Hz about 90 frames in the second; a loaded machine gives fewer
+  EXPECT_GE(r.metrics.at("operator.frames"), 10);
+  RecordProperty("frames", static_cast<int>(r.metrics.at("operator.frames")));
+  RecordProperty("samples", static_cast<int>(r.metrics.at("operator.samples")));
+  EXPECT_EQ(r.metrics.at("operator.frame_errors"), 0);
+  const TeletwinXrTestStats st = setup.rt.Stats();
+  EXPECT_EQ(st.gl_sessions, 1);
+  EXPECT_EQ(st.ended_at_stopping, 1);
+  EXPECT_EQ(st.sessions_destroyed, 1);
+  EXPECT_EQ(st.errors, 0) << st.first_error;
 }
 
 TEST(OpenXr, AGraphicsSessionWithoutDisplayNamesDisplay) {
