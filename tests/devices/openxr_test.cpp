@@ -270,6 +270,24 @@ TEST(OpenXr, Seed003RunsWithAGraphicsSession) {
   EXPECT_EQ(st.errors, 0) << st.first_error;
 }
 
+// the end of a trial with a headless session: asked to exit, ended at STOPPING, no graphics
+TEST(OpenXr, AHeadlessSessionEndsAtStopping) {
+  RegisteredRuntime registered(1, 0);
+  ASSERT_TRUE(registered.rt.Ok());
+  {
+    OpenXrDevice d(OpenXrConfig{}, nullptr);
+    EXPECT_TRUE(d.Headless());
+    OperatorFrame f;
+    ASSERT_TRUE(WaitFor(5, [&] { return d.Read(0, f) == DeviceStatus::kOk; }));
+  }
+  const TeletwinXrTestStats st = registered.rt.Stats();
+  EXPECT_EQ(st.exit_requests, 1);
+  EXPECT_EQ(st.ended_at_stopping, 1);
+  EXPECT_EQ(st.sessions_destroyed, 1);
+  EXPECT_EQ(st.frames, 0);
+  EXPECT_EQ(st.errors, 0) << st.first_error;
+}
+
 TEST(OpenXr, AGraphicsSessionWithoutDisplayNamesDisplay) {
   DisplayEnv display(std::nullopt);
   RegisteredRuntime registered(0, 1);
