@@ -10,6 +10,7 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -174,7 +175,9 @@ TEST(OpenXr, AGraphicsSessionRunsItsFrameLoopOnItsOwnThread) {
   Runtime& rt = setup.rt;
   // a slow display (20 Hz): a Read that waited on the frame loop would take tens of ms
   constexpr double kFramePeriodS = 0.05;
-  constexpr double kReadBoundS = 0.02;  // far above a Read's own cost, under half a frame period
+  // a Read that waited for the frame loop would wait half a period on average; a loaded machine
+  // may deschedule a few reads for longer, so the bound is on the 90th percentile
+  constexpr double kReadP90BoundS = 0.01;
   rt.set_frame_period(kFramePeriodS);
   const float pr[3] = {0.3f, 1.1f, -0.4f}, q1[4] = {1, 0, 0, 0}, ph[3] = {0.1f, 1.6f, 0.2f};
   rt.set_grip(1, pr, q1, 1);
@@ -195,19 +198,21 @@ TEST(OpenXr, AGraphicsSessionRunsItsFrameLoopOnItsOwnThread) {
   EXPECT_NEAR(f.Point(Tracked::kHead).translation().y(), 1.6, 1e-6);
   // the frame loop advances while Read stays short
   const uint64_t f0 = d.FramesSubmitted();
-  double longest_read_s = 0;
-  int reads = 0;
+  std::vector<double> read_s;
   const auto t0 = std::chrono::steady_clock::now();
-  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.5 && reads < 100000) {
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 0.5 && read_s.size() < 100000) {
     const auto r0 = std::chrono::steady_clock::now();
     EXPECT_EQ(d.Read(0, f), DeviceStatus::kOk);
-    longest_read_s = std::max(longest_read_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count());
-    ++reads;
+    read_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count());
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  EXPECT_LT(longest_read_s, kReadBoundS) << reads << " reads";
-  RecordProperty("longest_read_us", static_cast<int>(longest_read_s * 1e6));
-  RecordProperty("reads", reads);
+  ASSERT_GE(read_s.size(), 20u);
+  std::sort(read_s.begin(), read_s.end());
+  const double p90_s = read_s[read_s.size() * 9 / 10];
+  EXPECT_LT(p90_s, kReadP90BoundS) << read_s.size() << " reads, longest " << read_s.back() << " s";
+  RecordProperty("read_p90_us", static_cast<int>(p90_s * 1e6));
+  RecordProperty("read_max_us", static_cast<int>(read_s.back() * 1e6));
+  RecordProperty("reads", static_cast<int>(read_s.size()));
   RecordProperty("gl", d.GlDescription());
   ASSERT_TRUE(WaitFor(5, [&] { return d.FramesSubmitted() >= f0 + 5; })) << d.FramesSubmitted() << " frames";
   std::map<std::string, double> m;

@@ -214,9 +214,15 @@ struct OpenXrDevice::Impl {
     }
     CreateActions();
     if (graphics) {
-      std::lock_guard<std::mutex> lock(setup_mutex);
-      go = true;
-      setup_cv.notify_all();
+      {
+        std::lock_guard<std::mutex> lock(setup_mutex);
+        go = true;
+        setup_cv.notify_all();
+      }
+      // the first frame (the GL driver's warm-up, the compositor taking the session up) before
+      // the control loop's timeout starts counting; a runtime that takes longer is the timeout's
+      const double deadline = MonotonicNowS() + kOpenXrStartWaitS;
+      while (frames == 0 && state != XR_SESSION_STATE_FOCUSED && !lost && MonotonicNowS() < deadline) SleepS(0.002);
     }
   }
 

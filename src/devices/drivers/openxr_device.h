@@ -42,6 +42,8 @@ struct OpenXrConfig {
 inline constexpr float kOpenXrClearRgba[4] = {0.25f, 0.5f, 0.75f, 1.0f};
 // the longest the driver waits for the runtime's STOPPING after xrRequestExitSession (s)
 inline constexpr double kOpenXrExitWaitS = 2.0;
+// the longest the constructor waits for a session with graphics to submit its first frame (s)
+inline constexpr double kOpenXrStartWaitS = 5.0;
 
 // true when teletwin was built with the OpenXR loader
 bool OpenXrAvailable();
