@@ -42,12 +42,13 @@ struct Runtime {
   TeletwinXrTestOffer offer = Sym<TeletwinXrTestOffer>("teletwin_xr_test_offer");
   TeletwinXrTestSetFramePeriod set_frame_period = Sym<TeletwinXrTestSetFramePeriod>("teletwin_xr_test_set_frame_period");
   TeletwinXrTestGetStats get_stats = Sym<TeletwinXrTestGetStats>("teletwin_xr_test_stats");
+  TeletwinXrTestIgnoreExit ignore_exit = Sym<TeletwinXrTestIgnoreExit>("teletwin_xr_test_ignore_exit");
   void (*set_grip)(int, const float*, const float*, int) = Sym<void (*)(int, const float*, const float*, int)>("teletwin_xr_test_set_grip");
   void (*set_head)(const float*) = Sym<void (*)(const float*)>("teletwin_xr_test_set_head");
   ~Runtime() {
     if (lib) dlclose(lib);
   }
-  bool Ok() const { return lib && offer && set_frame_period && get_stats && set_grip && set_head; }
+  bool Ok() const { return lib && offer && set_frame_period && get_stats && ignore_exit && set_grip && set_head; }
   TeletwinXrTestStats Stats() const {
     TeletwinXrTestStats st{};
     get_stats(&st);
@@ -273,6 +274,28 @@ TEST(OpenXr, Seed003RunsWithAGraphicsSession) {
   EXPECT_EQ(st.ended_at_stopping, 1);
   EXPECT_EQ(st.sessions_destroyed, 1);
   EXPECT_EQ(st.errors, 0) << st.first_error;
+}
+
+// a runtime that never says STOPPING after xrRequestExitSession: the driver ends the session
+// after kOpenXrExitWaitS anyway (the runtime refuses that, as the spec lets it) and never hangs
+TEST(OpenXr, AGraphicsSessionEndsWhenTheRuntimeNeverSaysStopping) {
+  RuntimeOnXvfb setup;
+  ASSERT_FALSE(setup.x.Display().empty()) << "Xvfb did not start";
+  ASSERT_TRUE(setup.rt.Ok());
+  auto device = std::make_unique<OpenXrDevice>(OpenXrConfig{}, nullptr);
+  EXPECT_GE(device->FramesSubmitted(), 1u);  // the factory returned after the first frame
+  setup.rt.ignore_exit(1);
+  const auto e0 = std::chrono::steady_clock::now();
+  device.reset();
+  const double end_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();
+  constexpr double kSlackS = 1.5;  // the frame loop's last frame and the teardown, on a loaded machine
+  EXPECT_GE(end_s, kOpenXrExitWaitS);
+  EXPECT_LT(end_s, kOpenXrExitWaitS + kSlackS);
+  const TeletwinXrTestStats st = setup.rt.Stats();
+  EXPECT_EQ(st.exit_requests, 1);
+  EXPECT_EQ(st.ended_at_stopping, 0);
+  EXPECT_EQ(st.sessions_destroyed, 1);
+  EXPECT_EQ(st.swapchains_live, 0);
 }
 
 // the end of a trial with a headless session: asked to exit, ended at STOPPING, no graphics

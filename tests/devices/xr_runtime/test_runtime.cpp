@@ -56,6 +56,7 @@ struct State {
   bool headless_offered = true, opengl_offered = false;
   bool headless_enabled = false, opengl_enabled = false, requirements_called = false;
   double frame_period_s = 1.0 / 90;
+  bool ignore_exit = false;  // a hung runtime: no STOPPING after xrRequestExitSession
   TeletwinXrTestStats stats{};
 };
 State& S() {
@@ -271,6 +272,7 @@ XrResult RequestExitSession(XrSession h) {
   auto* s = reinterpret_cast<SessionObj*>(h);
   if (!s->running) return Refuse(XR_ERROR_SESSION_NOT_RUNNING, "xrRequestExitSession of a session not running");
   ++S().stats.exit_requests;
+  if (S().ignore_exit) return XR_SUCCESS;
   s->stopping = true;
   S().events.push_back(XR_SESSION_STATE_STOPPING);
   return XR_SUCCESS;
@@ -718,6 +720,11 @@ __attribute__((visibility("default"))) void teletwin_xr_test_offer(int headless,
   S().opengl_offered = opengl != 0;
   S().stats = TeletwinXrTestStats{};
   S().events.clear();
+  S().ignore_exit = false;
+}
+__attribute__((visibility("default"))) void teletwin_xr_test_ignore_exit(int ignore) {
+  std::lock_guard<std::mutex> l(S().m);
+  S().ignore_exit = ignore != 0;
 }
 __attribute__((visibility("default"))) void teletwin_xr_test_set_frame_period(double period_s) {
   std::lock_guard<std::mutex> l(S().m);

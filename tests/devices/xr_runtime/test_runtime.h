@@ -24,5 +24,7 @@ typedef void (*TeletwinXrTestOffer)(int headless, int opengl);
 // xrWaitFrame returns at the next multiple of period_s (default 1/90 s)
 typedef void (*TeletwinXrTestSetFramePeriod)(double period_s);
 typedef void (*TeletwinXrTestGetStats)(TeletwinXrTestStats* out);
+// ignore != 0: xrRequestExitSession succeeds but the runtime never says STOPPING (a hung runtime)
+typedef void (*TeletwinXrTestIgnoreExit)(int ignore);
 
 }  // extern "C"
