@@ -9,6 +9,15 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# build type Sanitize, for -DTELETWIN_SANITIZE=ON (scripts/quickstart.sh test): -O1 with line
+# tables only, which the sanitizers' reports need, at a fraction of a debug build's compile time
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(teletwin_line_tables -gline-tables-only)
+else()
+  set(teletwin_line_tables -g1)
+endif()
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 ${teletwin_line_tables}")
+set(CMAKE_C_FLAGS_SANITIZE "-O1 ${teletwin_line_tables}")
 
 option(TELETWIN_BUILD_TESTS "build the GoogleTest suite" ON)
 option(TELETWIN_BUILD_BENCH "build the Google Benchmark targets" ON)
@@ -17,6 +26,12 @@ option(TELETWIN_BUILD_BENCH "build the Google Benchmark targets" ON)
 option(TELETWIN_SANITIZE "build with -fsanitize=address,undefined" OFF)
 # libFuzzer targets of the input parsers (fuzz/CMakeLists.txt; clang only)
 option(TELETWIN_FUZZ "build the libFuzzer targets (clang)" OFF)
+# Unity build (CMake's UNITY_BUILD, batches of TELETWIN_UNITY_BATCH sources of one target in one
+# translation unit): a fresh build compiles each heavy header (Eigen, nlohmann/json, yaml-cpp,
+# GoogleTest, MuJoCo) once per batch instead of once per file. scripts/quickstart.sh (and so CI)
+# builds this way; off by default because an edit then recompiles the whole batch.
+option(TELETWIN_UNITY_BUILD "compile each target's sources in batches (fresh builds, CI)" OFF)
+set(TELETWIN_UNITY_BATCH 8 CACHE STRING "sources per unity batch (TELETWIN_UNITY_BUILD)")
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

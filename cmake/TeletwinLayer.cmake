@@ -1,3 +1,11 @@
+# teletwin_unity(TARGET): the target's sources in unity batches when TELETWIN_UNITY_BUILD is on;
+# a source that cannot share a translation unit sets SKIP_UNITY_BUILD_INCLUSION
+function(teletwin_unity target)
+  if(TELETWIN_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${TELETWIN_UNITY_BATCH})
+  endif()
+endfunction()
+
 # teletwin_layer(NAME DIR DEPS...): a static library from DIR/**/*.cpp (DIR relative to the
 # calling CMakeLists), include root = the calling directory, alias teletwin::NAME, installed and
 # exported. A layer without sources yet is skipped with a status message.
@@ -16,6 +24,7 @@ function(teletwin_layer name dir)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/teletwin>)
   target_link_libraries(teletwin_${name} PUBLIC ${ARGN})
   set_property(GLOBAL APPEND PROPERTY TELETWIN_LAYERS teletwin_${name})
+  teletwin_unity(teletwin_${name})
 endfunction()
 
 # teletwin_module(NAME SOURCES... LINKS DEPS...): a static library from explicit sources (a seed
@@ -31,4 +40,5 @@ function(teletwin_module name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/teletwin>)
   target_link_libraries(teletwin_${name} PUBLIC ${arg_LINKS})
   set_property(GLOBAL APPEND PROPERTY TELETWIN_LAYERS teletwin_${name})
+  teletwin_unity(teletwin_${name})
 endfunction()

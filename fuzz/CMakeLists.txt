@@ -46,5 +46,12 @@ teletwin_fuzz_target(fuzz_fastrak SOURCES ${src}/devices/drivers/fastrak.cpp ${s
 teletwin_fuzz_target(fuzz_glove SOURCES ${src}/devices/drivers/glove_5dt.cpp ${src}/devices/drivers/stream_driver.cpp
                      ${src}/core/atomic_file.cpp LIBS Eigen3::Eigen)
 
+# evdev joystick records (struct input_event) through the driver's decoder
+teletwin_fuzz_target(fuzz_evdev SOURCES ${src}/devices/drivers/evdev_joystick.cpp ${src}/devices/drivers/stream_driver.cpp
+                     ${src}/core/atomic_file.cpp LIBS Eigen3::Eigen)
+# the URDF importer's readers: the soundness check, the <teletwin> extension, urdfdom's parser
+teletwin_fuzz_target(fuzz_urdf SOURCES ${src}/importer/urdf_check.cpp ${src}/importer/teletwin_extension.cpp
+                     LIBS urdfdom::urdfdom_model Eigen3::Eigen)
+
 get_property(targets GLOBAL PROPERTY TELETWIN_FUZZ_TARGETS)
 add_custom_target(fuzz_targets DEPENDS ${targets})

@@ -1,6 +1,15 @@
 # One GoogleTest executable per folder of tests/ (tests mirror src/); files are globbed.
+# The suites of outside input (the core, the readers and the CLI's bad input, the protocols'
+# decoders, drivers and emulators) carry the ctest label `sanitize`: scripts/quickstart.sh test
+# (CI) builds them with ASan+UBSan and runs `ctest -L sanitize` (docs/RELIABILITY.md); target
+# `sanitize_suites` builds just them.
+set(TELETWIN_SANITIZE_SUITES core bad_input scenario urscript ur mxt_rsi devices
+    CACHE STRING "test folders labelled `sanitize` (the CI sanitizer step)")
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 get_property(teletwin_layers GLOBAL PROPERTY TELETWIN_LAYERS)
+# In a unity build (TELETWIN_UNITY_BUILD) a folder's files share translation units, so their
+# file-local names must differ; these folders reuse names (kPi, tolerances) and compile per file
+set(unity_clashing_suites vr)
 foreach(dir ${test_dirs})
   if(NOT IS_DIRECTORY ${dir})
     continue()
@@ -17,6 +26,9 @@ foreach(dir ${test_dirs})
     continue()
   endif()
   add_executable(tests_${suite} ${srcs})
+  if(NOT suite IN_LIST unity_clashing_suites)
+    teletwin_unity(tests_${suite})
+  endif()
   target_link_libraries(tests_${suite} PRIVATE ${teletwin_layers} GTest::gtest GTest::gmock GTest::gtest_main)
   target_include_directories(tests_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(tests_${suite} PRIVATE
@@ -25,9 +37,19 @@ foreach(dir ${test_dirs})
     TELETWIN_CLI="$<TARGET_FILE:teletwin>")
   add_dependencies(tests_${suite} teletwin)
   target_link_libraries(tests_${suite} PRIVATE PkgConfig::LIBAV)
+  set(labels "unit")
+  if(suite IN_LIST TELETWIN_SANITIZE_SUITES)
+    set(labels "sanitize")
+    list(APPEND sanitize_targets tests_${suite})
+  endif()
   gtest_discover_tests(tests_${suite} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${TELETWIN_SANITIZE_ENV}")
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${labels} ENVIRONMENT "${TELETWIN_SANITIZE_ENV}")
 endforeach()
+add_custom_target(sanitize_suites DEPENDS ${sanitize_targets} teletwin)
+
+# (the same for single files: these keep a name a neighbour also uses and compile alone)
+set_source_files_properties(vms/virtual_fixture_test.cpp vms/virtual_hand_test.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # the minimal OpenXR runtime of the device tests (a shared library the loader opens through the
 # manifest XR_RUNTIME_JSON names)

@@ -26,8 +26,10 @@ std::string Folder(const std::string& path) {
   return parent.empty() ? std::string(".") : parent.string();
 }
 
+// err is the errno of the failed call, read right after it (building the message may change
+// errno); a failure that set none is never reported as strerror(0), "Success"
 [[noreturn]] void Throw(const std::string& what, int err) {
-  throw std::runtime_error(what + ": " + std::strerror(err));
+  throw std::runtime_error(what + ": " + (err != 0 ? std::strerror(err) : "the system gave no reason"));
 }
 
 }  // namespace
@@ -101,7 +103,10 @@ void AtomicFile::Commit() {
   // the new name on disk: fsync the folder (a file system that cannot sync folders says EINVAL)
   const std::string folder = Folder(path_);
   const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir < 0) Throw("wrote '" + path_ + "' but cannot open its folder to sync it", errno);
+  if (dir < 0) {
+    const int err = errno;
+    Throw("wrote '" + path_ + "' but cannot open its folder to sync it", err);
+  }
   if (::fsync(dir) != 0 && errno != EINVAL) {
     const int err = errno;
     ::close(dir);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <unistd.h>
 #include <map>
 #include <numbers>
@@ -177,24 +178,34 @@ class Importer {
     // materials first (visual geoms refer to them)
     for (const auto& [name, material] : model_->materials_) MaterialName(material);
 
-    // Everything is checked on staged copies beside the targets (hidden names), and only a model
-    // and scene that MuJoCo loads replace what is at --out and the scene path: a failed import
-    // leaves both as they were.
-    const std::string tag = ".import-" + std::to_string(::getpid()) + ".xml";
+    // Everything is checked on staged copies beside the targets (hidden names): the meshes in a
+    // hidden folder beside meshes/NAME, the model and scene beside theirs. Only a model and scene
+    // that MuJoCo loads replace what is at --out, the scene path and meshes/NAME: a failed import
+    // leaves all three as they were and removes what it staged.
+    const std::string pid = std::to_string(::getpid());
+    const std::string tag = ".import-" + pid + ".xml";
     const fs::path staged_model = out_dir_ / ("." + out.filename().string() + tag);
     const fs::path staged_scene = scene.parent_path() / ("." + scene.filename().string() + tag);
+    const fs::path final_mesh_rel = mesh_rel_dir_;
+    mesh_rel_dir_ = final_mesh_rel.parent_path() / ("." + final_mesh_rel.filename().string() + ".import-" + pid);
+    // (a meshes folder this import created is removed again when it stays empty)
+    std::error_code exists_ec;
+    const fs::path meshes_parent = out_dir_ / final_mesh_rel.parent_path();
+    const bool had_meshes_parent = fs::exists(meshes_parent, exists_ec);
     struct RemoveStaged {
-      std::vector<fs::path> files;
+      std::vector<fs::path> paths;
+      std::vector<fs::path> if_empty;
       ~RemoveStaged() {
         std::error_code ec;
-        for (const auto& f : files) fs::remove(f, ec);
+        for (const auto& f : paths) fs::remove_all(f, ec);
+        for (const auto& f : if_empty) fs::remove(f, ec);
       }
-    } cleanup{{staged_model, staged_scene}};
+    } cleanup{{staged_model, staged_scene, out_dir_ / mesh_rel_dir_},
+              had_meshes_parent ? std::vector<fs::path>{} : std::vector<fs::path>{meshes_parent}};
     // pass 1 with the effort rule only, then the servos tuned on the inertia MuJoCo computes
     AtomicWriteText(staged_model, Emit(root));
     TuneServos(staged_model, out);
-    const std::string model_xml = Emit(root);
-    AtomicWriteText(staged_model, model_xml);
+    AtomicWriteText(staged_model, Emit(root));
     AtomicWriteText(staged_scene, SceneXml(staged_model, scene));
 
     // verify with MuJoCo itself
@@ -210,12 +221,50 @@ class Importer {
         throw ImportError(NotLoaded(file, target, e.what()));
       }
     }
-    AtomicWriteText(out, model_xml);
-    AtomicWriteText(scene, SceneXml(out, scene));
+    // the checked model, now naming the meshes' final folder
+    const fs::path staged_meshes = out_dir_ / mesh_rel_dir_;
+    mesh_rel_dir_ = final_mesh_rel;
+    const std::string model_xml = Emit(root);
+    CommitMeshes(staged_meshes, out_dir_ / final_mesh_rel, [&] {
+      AtomicWriteText(out, model_xml);
+      AtomicWriteText(scene, SceneXml(out, scene));
+    });
+    for (auto& f : result_.mesh_files) f = (out_dir_ / final_mesh_rel / fs::path(f).filename()).string();
     return result_;
   }
 
  private:
+  // Moves the staged mesh folder to `target` (an earlier import's folder there is set aside under
+  // a hidden name first), then runs write_model; if that fails, the earlier folder is put back.
+  // Without staged meshes (an import of primitives only) `target` is left alone.
+  static void CommitMeshes(const fs::path& staged, const fs::path& target, const std::function<void()>& write_model) {
+    std::error_code ec;
+    if (!fs::is_directory(staged, ec)) {
+      write_model();
+      return;
+    }
+    const fs::path aside = target.parent_path() / ("." + target.filename().string() + ".earlier-" + std::to_string(::getpid()));
+    const bool had_earlier = fs::exists(fs::symlink_status(target, ec));
+    auto rename = [](const fs::path& from, const fs::path& to, const std::string& what) {
+      std::error_code e;
+      fs::rename(from, to, e);
+      if (e) throw ImportError("cannot move " + what + " '" + from.string() + "' to '" + to.string() + "': " + e.message());
+    };
+    if (had_earlier) {
+      fs::remove_all(aside, ec);
+      rename(target, aside, "the earlier meshes");
+    }
+    try {
+      rename(staged, target, "the new meshes");
+      write_model();
+    } catch (...) {
+      fs::remove_all(target, ec);
+      if (had_earlier) fs::rename(aside, target, ec);
+      throw;
+    }
+    if (had_earlier) fs::remove_all(aside, ec);
+  }
+
   // the robot document; idempotent, so it can be emitted again after tuning
   std::string Emit(const BodyNode& root) {
     joints_.clear();
@@ -491,6 +540,7 @@ class Importer {
 
   struct MeshAsset {
     std::string name;
+    std::string file;  // its file name in the meshes folder
     TriMesh mesh;
     bool written = false;
   };
@@ -499,11 +549,12 @@ class Importer {
   void WriteMesh(MeshAsset& asset) {
     if (asset.written) return;
     const bool obj = asset.mesh.faces.size() > 200000;  // MuJoCo's STL face limit
-    const fs::path rel = mesh_rel_dir_ / (asset.name + (obj ? ".obj" : ".stl"));
-    if (obj) WriteObj(asset.mesh, (out_dir_ / rel).string());
-    else WriteBinaryStl(asset.mesh, (out_dir_ / rel).string());
-    result_.mesh_files.push_back((out_dir_ / rel).string());
-    mesh_assets_.push_back("<mesh name=\"" + Esc(asset.name) + "\" file=\"" + Esc(rel.generic_string()) + "\"/>");
+    asset.file = asset.name + (obj ? ".obj" : ".stl");
+    const fs::path path = out_dir_ / mesh_rel_dir_ / asset.file;
+    if (obj) WriteObj(asset.mesh, path.string());
+    else WriteBinaryStl(asset.mesh, path.string());
+    result_.mesh_files.push_back(path.string());
+    mesh_assets_.emplace_back(asset.name, asset.file);
     asset.written = true;
   }
 
@@ -786,7 +837,9 @@ class Importer {
 
     x << "  <asset>\n";
     for (const auto& [name, m] : materials_) x << "    " << m << "\n";
-    for (const auto& m : mesh_assets_) x << "    " << m << "\n";
+    // the meshes' folder is the staged one while MuJoCo checks the model, the final one after
+    for (const auto& [name, file] : mesh_assets_)
+      x << "    <mesh name=\"" << Esc(name) << "\" file=\"" << Esc((mesh_rel_dir_ / file).generic_string()) << "\"/>\n";
     x << "  </asset>\n";
     x << "  <worldbody>\n" << bodies << "  </worldbody>\n";
     // contacts: a body welded to the world is not filtered against its children by MuJoCo's
@@ -911,7 +964,7 @@ class Importer {
   std::string urdf_name_;
   std::map<std::string, std::string> materials_;
   std::map<std::string, MeshAsset> meshes_;
-  std::vector<std::string> mesh_assets_;
+  std::vector<std::pair<std::string, std::string>> mesh_assets_;  // name, file in the meshes folder
   std::vector<JointInfo> joints_;
   std::vector<std::string> equalities_;
   UrdfExtension ext_;                             // the URDF's <teletwin> block

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 
 #include "bad_input/bad_input_util.h"
 #include "importer/urdf_importer.h"
@@ -25,7 +26,7 @@ constexpr const char* kArm = R"(<robot name="arm">
 </robot>
 )";
 
-std::string Arm(const std::string& mass, const std::string& velocity, const std::string& ixx = "0.01", const std::string& lower = "-1") {
+std::string ArmUrdf(const std::string& mass, const std::string& velocity, const std::string& ixx = "0.01", const std::string& lower = "-1") {
   std::string s = kArm;
   for (const auto& [key, value] : {std::pair<std::string, std::string>{"MASS", mass}, {"VELOCITY", velocity}, {"IXX", ixx}, {"LOWER", lower}})
     s.replace(s.find(key), key.size(), value);
@@ -44,7 +45,7 @@ std::string ImportError(const fs::path& dir, const std::string& urdf_text) {
 TEST(ImportBadInput, GoodArmImports) {
   const fs::path d = TestDir();
   importer::ImportOptions o;
-  o.urdf_path = WriteText(d / "arm.urdf", Arm("1", "2"));
+  o.urdf_path = WriteText(d / "arm.urdf", ArmUrdf("1", "2"));
   o.out_path = (d / "robots" / "arm.xml").string();
   o.collision = importer::CollisionMode::kPrimitives;
   const importer::ImportResult r = importer::ImportUrdf(o);
@@ -53,21 +54,21 @@ TEST(ImportBadInput, GoodArmImports) {
 }
 
 TEST(ImportBadInput, NegativeMassIsAnError) {
-  const std::string e = ImportError(TestDir(), Arm("-1", "2"));
+  const std::string e = ImportError(TestDir(), ArmUrdf("-1", "2"));
   EXPECT_HAS(e, "arm.urdf:3: link 'l1' <mass value='-1'>: a mass cannot be negative");
 }
 
 TEST(ImportBadInput, NegativeInertiaIsAnError) {
-  EXPECT_HAS(ImportError(TestDir(), Arm("1", "2", "-0.01")), "link 'l1' <inertia ixx='-0.01'>: a moment of inertia cannot be negative");
+  EXPECT_HAS(ImportError(TestDir(), ArmUrdf("1", "2", "-0.01")), "link 'l1' <inertia ixx='-0.01'>: a moment of inertia cannot be negative");
 }
 
 TEST(ImportBadInput, NegativeVelocityLimitIsAnError) {
-  const std::string e = ImportError(TestDir(), Arm("1", "-2"));
+  const std::string e = ImportError(TestDir(), ArmUrdf("1", "-2"));
   EXPECT_HAS(e, "arm.urdf:6: joint 'j1' <limit velocity='-2'>: a velocity limit cannot be negative");
 }
 
 TEST(ImportBadInput, LowerAboveUpperIsAnError) {
-  EXPECT_HAS(ImportError(TestDir(), Arm("1", "2", "0.01", "2")), "joint 'j1' <limit lower='2' upper='1'>: lower is above upper");
+  EXPECT_HAS(ImportError(TestDir(), ArmUrdf("1", "2", "0.01", "2")), "joint 'j1' <limit lower='2' upper='1'>: lower is above upper");
 }
 
 TEST(ImportBadInput, FolderAsUrdfIsNamed) {
@@ -85,7 +86,7 @@ TEST(ImportBadInput, ModelMuJoCoRefusesLeavesTheEarlierModelInPlace) {
   const fs::path d = TestDir();
   const std::string before_model = WriteText(d / "robots" / "arm.xml", "<mujoco model=\"earlier\"/>\n");
   const std::string before_scene = WriteText(d / "scenes" / "arm_scene.xml", "<mujoco model=\"earlier_scene\"/>\n");
-  const std::string e = ImportError(d, Arm("1e-30", "2", "1e-30"));
+  const std::string e = ImportError(d, ArmUrdf("1e-30", "2", "1e-30"));
   EXPECT_HAS(e, "the model for " + (d / "robots" / "arm.xml").string() + " does not load in MuJoCo 2.2");
   EXPECT_HAS(e, "nothing was written there");
   EXPECT_EQ(ReadFile(before_model), "<mujoco model=\"earlier\"/>\n");
@@ -94,13 +95,76 @@ TEST(ImportBadInput, ModelMuJoCoRefusesLeavesTheEarlierModelInPlace) {
     for (const auto& f : fs::directory_iterator(d / sub)) EXPECT_EQ(f.path().filename().string().rfind(".", 0), std::string::npos) << f.path();
 }
 
+// every file under `dir` (relative path -> bytes)
+std::map<std::string, std::string> FilesUnder(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  if (!fs::exists(dir)) return files;
+  for (const auto& f : fs::recursive_directory_iterator(dir))
+    if (f.is_regular_file()) files[fs::relative(f.path(), dir).string()] = ReadFile(f.path().string());
+  return files;
+}
+
+// the arm with a visual mesh (an OBJ cube of edge `edge`) on link l1
+std::string ArmWithMesh(const fs::path& dir, const std::string& mass, double edge) {
+  std::string obj;
+  for (int i = 0; i < 8; ++i)
+    obj += "v " + std::to_string(edge * (i & 1)) + " " + std::to_string(edge * ((i >> 1) & 1)) + " " + std::to_string(edge * ((i >> 2) & 1)) + "\n";
+  obj += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  WriteText(dir / "cube.obj", obj);
+  std::string urdf = ArmUrdf(mass, "2", mass);
+  const std::string collision = "<collision>";
+  urdf.insert(urdf.find(collision), "<visual><geometry><mesh filename=\"cube.obj\"/></geometry></visual>\n    ");
+  return urdf;
+}
+
+TEST(ImportBadInput, FailedImportLeavesTheEarlierMeshesAndNoNewOnes) {
+  // a good import writes robots/meshes/arm/; a second import of a changed mesh that MuJoCo
+  // refuses (a tiny mass) leaves that folder byte for byte and nothing staged anywhere
+  const fs::path d = TestDir();
+  importer::ImportOptions o;
+  o.urdf_path = WriteText(d / "arm.urdf", ArmWithMesh(d, "1", 0.1));
+  o.out_path = (d / "robots" / "arm.xml").string();
+  o.collision = importer::CollisionMode::kPrimitives;
+  const importer::ImportResult good = importer::ImportUrdf(o);
+  ASSERT_EQ(good.mesh_files.size(), 1u);
+  EXPECT_EQ(fs::path(good.mesh_files[0]).parent_path(), d / "robots" / "meshes" / "arm");
+  EXPECT_TRUE(fs::is_regular_file(good.mesh_files[0]));
+  const auto before = FilesUnder(d / "robots");
+  ASSERT_EQ(before.size(), 2u);  // arm.xml and the mesh (the scene is in scenes/)
+
+  WriteText(d / "arm.urdf", ArmWithMesh(d, "1e-30", 0.2));
+  const std::string e = ErrorMessage([&] { importer::ImportUrdf(o); });
+  EXPECT_HAS(e, "does not load in MuJoCo");
+  EXPECT_EQ(FilesUnder(d / "robots"), before);
+  for (const auto& f : fs::recursive_directory_iterator(d))
+    EXPECT_EQ(f.path().filename().string().rfind(".", 0), std::string::npos) << f.path();
+
+  // a good import again replaces the mesh folder as a whole (the larger cube)
+  WriteText(d / "arm.urdf", ArmWithMesh(d, "1", 0.2));
+  const importer::ImportResult again = importer::ImportUrdf(o);
+  ASSERT_EQ(again.mesh_files.size(), 1u);
+  EXPECT_NE(ReadFile(again.mesh_files[0]), before.at(fs::relative(good.mesh_files[0], d / "robots").string()));
+  EXPECT_EQ(FilesUnder(d / "robots").size(), 2u);
+}
+
+TEST(ImportBadInput, FailedFirstImportLeavesNoMeshFolder) {
+  const fs::path d = TestDir();
+  importer::ImportOptions o;
+  o.urdf_path = WriteText(d / "arm.urdf", ArmWithMesh(d, "1e-30", 0.1));
+  o.out_path = (d / "robots" / "arm.xml").string();
+  o.collision = importer::CollisionMode::kPrimitives;
+  EXPECT_HAS(ErrorMessage([&] { importer::ImportUrdf(o); }), "does not load in MuJoCo");
+  EXPECT_FALSE(fs::exists(d / "robots" / "meshes"));
+  EXPECT_EQ(FilesUnder(d / "robots").size(), 0u);
+}
+
 TEST(ImportBadInput, OversizedMeshIsRefusedBeforeReading) {
   // a 65 MiB mesh (sparse: its size is all that is looked at) is refused by size, before assimp
   // allocates for it (a 125 MB mesh took 5 GB and 100 s)
   const fs::path d = TestDir();
   WriteText(d / "big.stl", "solid big\n");
   fs::resize_file(d / "big.stl", 65u << 20);
-  std::string urdf = Arm("1", "2");
+  std::string urdf = ArmUrdf("1", "2");
   const std::string box = "<box size=\"0.1 0.1 0.1\"/>";
   urdf.replace(urdf.find(box), box.size(), "<mesh filename=\"big.stl\"/>");
   const std::string e = ImportError(d, urdf);

@@ -21,6 +21,8 @@
 
 namespace teletwin::test {
 
+inline constexpr double kWait = 5.0;  // wall-time bound of every wait of the device tests, s
+
 // a folder of its own per test (mkdtemp), removed at the end
 class TempDir {
  public:

@@ -16,9 +16,9 @@ namespace teletwin {
 namespace {
 
 using test::Pty;
+using test::kWait;
 using test::TempDir;
 using test::WaitFor;
-constexpr double kWait = 5.0;
 
 class TableAbs : public AbsInfoSource {
  public:

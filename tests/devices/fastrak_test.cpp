@@ -16,6 +16,7 @@ namespace teletwin {
 namespace {
 
 using test::FastrakEmulator;
+using test::kWait;
 using test::Pty;
 using test::TempDir;
 using test::WaitFor;
@@ -23,7 +24,6 @@ using test::WaitFor;
 constexpr double kInch = 0.0254;
 constexpr double kFloatTol = 1e-6;   // float32 positions, in metres
 constexpr double kAsciiTol = 0.006 * kInch;  // %7.2f: half a hundredth of an inch
-constexpr double kWait = 5.0;        // wall-time bound of every wait, s
 
 FastrakConfig Config(const std::string& device, FastrakFormat format = FastrakFormat::kBinary) {
   FastrakConfig c;

@@ -20,9 +20,9 @@ namespace teletwin {
 namespace {
 
 using test::Pty;
+using test::kWait;
 using test::TempDir;
 using test::WaitFor;
-constexpr double kWait = 5.0;
 
 std::string Dg5Report(const std::array<uint8_t, 5>& fingers, uint8_t pitch = 128, uint8_t roll = 64) {
   uint8_t r[9] = {0x80, fingers[0], fingers[1], fingers[2], fingers[3], fingers[4], pitch, roll, 0};

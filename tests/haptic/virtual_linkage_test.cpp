@@ -14,15 +14,15 @@
 namespace teletwin::haptic {
 namespace {
 
-constexpr double kForceTol = 1e-12;  // N, products of mm-sized numbers and 80 or 800 N/m
-const HapticConfig kSeed;
+constexpr double kLinkageForceTol = 1e-12;  // N, products of mm-sized numbers and 80 or 800 N/m
+const HapticConfig kLinkageSeed;
 
 TEST(Eq2, HandComputed) {
   // K_s = 0.08 N/mm; P_r - P_h = (10, -5, 0) mm -> (0.8, -0.4, 0) N
-  const Vec3 F = LinkageForce(Vec3(0.01, 0, 0), Vec3(0, 0.005, 0), kSeed.spring_N_per_m);
-  EXPECT_NEAR(F.x(), 0.8, kForceTol);
-  EXPECT_NEAR(F.y(), -0.4, kForceTol);
-  EXPECT_NEAR(F.z(), 0.0, kForceTol);
+  const Vec3 F = LinkageForce(Vec3(0.01, 0, 0), Vec3(0, 0.005, 0), kLinkageSeed.spring_N_per_m);
+  EXPECT_NEAR(F.x(), 0.8, kLinkageForceTol);
+  EXPECT_NEAR(F.y(), -0.4, kLinkageForceTol);
+  EXPECT_NEAR(F.z(), 0.0, kLinkageForceTol);
 }
 
 TEST(Eq2, RobotPointIsMappedBackIntoTheDeviceFrame) {
@@ -30,38 +30,38 @@ TEST(Eq2, RobotPointIsMappedBackIntoTheDeviceFrame) {
   // the robot (0.3, 0.02, 0.4); a robot lagging 2 mm behind along robot y is 1 mm behind along the
   // device x: F_s = 0.08 N/mm * 1 mm = 0.08 N towards -x
   WorkspaceMapping m;
-  m.k = kSeed.scale_k;
+  m.k = kLinkageSeed.scale_k;
   m.R_Slave_Master = Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()).toRotationMatrix();
   m.p_Slave_center_m = Vec3(0.3, 0, 0.4);
   const Vec3 p_tip(0.01, 0, 0);
   const Vec3 p_robot = MapPointToSlave(m, p_tip) - Vec3(0, 0.002, 0);
-  const Vec3 F = LinkageForceFromSlave(m, p_robot, p_tip, kSeed.spring_N_per_m);
-  EXPECT_NEAR(F.x(), -0.08, kForceTol);
-  EXPECT_NEAR(F.y(), 0.0, kForceTol);
-  EXPECT_NEAR(F.z(), 0.0, kForceTol);
+  const Vec3 F = LinkageForceFromSlave(m, p_robot, p_tip, kLinkageSeed.spring_N_per_m);
+  EXPECT_NEAR(F.x(), -0.08, kLinkageForceTol);
+  EXPECT_NEAR(F.y(), 0.0, kLinkageForceTol);
+  EXPECT_NEAR(F.z(), 0.0, kLinkageForceTol);
   // a robot exactly at the mapped tip pulls with nothing, on random mappings too
   Rng rng(2, "eq2_zero");
   for (int c = 0; c < 200; ++c) {
     m.R_Slave_Master = Quat(rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal())
                            .normalized().toRotationMatrix();
     const Vec3 tip(rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1), rng.Uniform(-0.1, 0.1));
-    ASSERT_LT(LinkageForceFromSlave(m, MapPointToSlave(m, tip), tip, kSeed.spring_N_per_m).norm(),
+    ASSERT_LT(LinkageForceFromSlave(m, MapPointToSlave(m, tip), tip, kLinkageSeed.spring_N_per_m).norm(),
               1e-12);
   }
 }
 
 TEST(Saturation, ClampsTheMagnitudeKeepsTheDirectionAndCounts) {
-  ForceSaturator sat(kSeed.max_force_N);
+  ForceSaturator sat(kLinkageSeed.max_force_N);
   // (2, 3, 0) N has 3.606 N > 3.3 N
   const SaturatedForce a = sat.Apply(Vec3(2, 0, 0), Vec3(0, 3, 0));
   EXPECT_TRUE(a.saturated);
-  EXPECT_NEAR(a.f_Master_N.norm(), 3.3, kForceTol);
-  EXPECT_LT((a.f_Master_N.normalized() - Vec3(2, 3, 0).normalized()).norm(), kForceTol);
+  EXPECT_NEAR(a.f_Master_N.norm(), 3.3, kLinkageForceTol);
+  EXPECT_LT((a.f_Master_N.normalized() - Vec3(2, 3, 0).normalized()).norm(), kLinkageForceTol);
   EXPECT_EQ(sat.Saturations(), 1);
   // below the limit: the plain sum, not counted
   const SaturatedForce b = sat.Apply(Vec3(1, 0, 0), Vec3(0, 1, 0.5));
   EXPECT_FALSE(b.saturated);
-  EXPECT_LT((b.f_Master_N - Vec3(1, 1, 0.5)).norm(), kForceTol);
+  EXPECT_LT((b.f_Master_N - Vec3(1, 1, 0.5)).norm(), kLinkageForceTol);
   EXPECT_EQ(sat.Saturations(), 1);
   // exactly at the limit is not a clamp
   EXPECT_FALSE(sat.Apply(Vec3(3.3, 0, 0), Vec3::Zero()).saturated);

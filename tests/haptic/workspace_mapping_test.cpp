@@ -25,7 +25,7 @@ Mat3 RandomRotation(Rng& rng) {
       .toRotationMatrix();
 }
 
-Vec3 RandomPoint(Rng& rng, double half_m) {
+Vec3 RandomHandPoint(Rng& rng, double half_m) {
   return Vec3(rng.Uniform(-half_m, half_m), rng.Uniform(-half_m, half_m),
               rng.Uniform(-half_m, half_m));
 }
@@ -65,14 +65,14 @@ TEST(Eq1a, InverseRoundTripAndScaledIsometryOnRandomPoses) {
     WorkspaceMapping m;
     m.k = rng.Uniform(0.5, 4.0);
     m.R_Slave_Master = RandomRotation(rng);
-    m.p_Master_center_m = RandomPoint(rng, 0.1);
-    m.p_Slave_center_m = RandomPoint(rng, 0.5);
+    m.p_Master_center_m = RandomHandPoint(rng, 0.1);
+    m.p_Slave_center_m = RandomHandPoint(rng, 0.5);
     ASSERT_NO_THROW(ValidateMapping(m));
-    const Vec3 a = RandomPoint(rng, 0.15), b = RandomPoint(rng, 0.15);
+    const Vec3 a = RandomHandPoint(rng, 0.15), b = RandomHandPoint(rng, 0.15);
     const Vec3 a_S = MapPointToSlave(m, a), b_S = MapPointToSlave(m, b);
     worst = std::max(worst, (MapPointToMaster(m, a_S) - a).norm());
     // slave point -> master -> slave
-    const Vec3 s = RandomPoint(rng, 0.5);
+    const Vec3 s = RandomHandPoint(rng, 0.5);
     worst = std::max(worst, (MapPointToSlave(m, MapPointToMaster(m, s)) - s).norm());
     // distances scale by k
     ASSERT_NEAR((a_S - b_S).norm(), m.k * (a - b).norm(), kRoundTrip);

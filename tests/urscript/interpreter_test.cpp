@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kCb3Period_s = 0.008;     // CB-series controller cycle
 constexpr double kESeriesPeriod_s = 0.002; // e-Series controller cycle
-constexpr int kMaxCycles = 10000;          // bound of every run in these tests
+constexpr int kMaxInterpreterCycles = 10000;          // bound of every run in these tests
 constexpr double kExact = 0.0;             // the interpreter copies doubles, no arithmetic
 constexpr double kRotTol = 1e-12;          // pose algebra: a few rotation products in double
 
@@ -26,7 +26,7 @@ struct Session {
   int cycles = 0;
   explicit Session(double period_s = kCb3Period_s) : in(m, period_s) {}
   bool Start(const std::string& src) { return in.Start(src, now_s); }
-  int Go(int max_cycles = kMaxCycles) {
+  int Go(int max_cycles = kMaxInterpreterCycles) {
     cycles += RunCycles(in, m, max_cycles, &now_s);
     return cycles;
   }
@@ -272,7 +272,7 @@ int SleepCycles(double period_s, double sleep_s) {
   r.Go(1);
   EXPECT_EQ(r.m.out_int[0], 1);
   int n = 0;
-  while (r.m.out_int[0] != 2 && n < kMaxCycles) {
+  while (r.m.out_int[0] != 2 && n < kMaxInterpreterCycles) {
     r.Go(1);
     ++n;
   }

@@ -18,7 +18,7 @@ constexpr uint64_t kSeed = 20261217;  // fixed: the cases are the same in every 
 constexpr int kExpressions = 300;
 constexpr int kSleeps = 200;
 constexpr int kMaxDepth = 4;          // of a generated expression
-constexpr int kMaxCycles = 1000;
+constexpr int kMaxRandomCycles = 1000;
 
 struct Expr {
   std::string text;
@@ -80,7 +80,7 @@ TEST(UrscriptRandomized, ArithmeticMatchesTheReference) {
                             "(0, " + e.text + ")\ntextmsg(" + e.text + ")\n";
     ASSERT_TRUE(in.Start(src, 0.0)) << src << in.ErrorText();
     double now_s = 0.0;
-    RunCycles(in, m, kMaxCycles, &now_s);
+    RunCycles(in, m, kMaxRandomCycles, &now_s);
     ASSERT_EQ(in.RunStatus(), Status::kFinished) << src << in.ErrorText();
     if (e.is_int) {
       EXPECT_EQ(m.out_int[0], e.i) << e.text;
@@ -110,7 +110,7 @@ TEST(UrscriptRandomized, SleepLastsWholeCyclesRoundedUp) {
     Interpreter in(m, period_s);
     ASSERT_TRUE(in.Start(std::string("sleep(") + text + ")\n", 0.0));
     double now_s = 0.0;
-    const int cycles = RunCycles(in, m, kMaxCycles, &now_s);
+    const int cycles = RunCycles(in, m, kMaxRandomCycles, &now_s);
     ASSERT_EQ(in.RunStatus(), Status::kFinished);
     // the sleep starts in cycle 1 and the program ends in the cycle it wakes in
     const int expected = 1 + std::max(1, static_cast<int>(std::ceil(sleep_s / period_s - 1e-9)));

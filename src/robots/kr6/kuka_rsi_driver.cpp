@@ -6,7 +6,6 @@
 
 namespace teletwin::rsi {
 namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 constexpr int kMaxReadsPerCycle = 512;  // a backlog after set-up drains in one cycle
 }  // namespace
 

@@ -22,6 +22,7 @@ namespace teletwin::rsi {
 
 inline constexpr uint16_t kDefaultPort = 49152;
 inline constexpr size_t kMaxMessageBytes = 1024;
+inline constexpr double kDeg = 180.0 / 3.14159265358979323846;  // degrees per radian (RSI speaks degrees)
 
 struct RsiConfig {
   std::string file;                     // where it was read ("" for the built-in default)

@@ -6,9 +6,6 @@
 #include "robots/joint_stream.h"
 
 namespace teletwin::rsi {
-namespace {
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
-}  // namespace
 
 std::array<double, 6> KukaPose(const Pose& X) {
   const Mat3 R = X.rotation();

@@ -1,0 +1,8 @@
+<robot name="missing_mesh">
+  <link name="base_link"/>
+  <link name="l1">
+    <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <visual><geometry><mesh filename="package://no_such_pkg/meshes/l1.stl"/></geometry></visual>
+  </link>
+  <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+</robot>

@@ -1,0 +1,6 @@
+<robot name="no_limit">
+  <!-- passes teletwin's own checks; urdfdom refuses a revolute joint without <limit> -->
+  <link name="base_link"/>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/><axis xyz="0 0 1"/></joint>
+</robot>
