@@ -14,7 +14,7 @@
 namespace teletwin::urscript {
 namespace {
 
-constexpr uint64_t kSeed = 20261217;  // fixed: the cases are the same in every run
+constexpr uint64_t kRandomSeed = 20261217;  // fixed: the cases are the same in every run
 constexpr int kExpressions = 300;
 constexpr int kSleeps = 200;
 constexpr int kMaxDepth = 4;          // of a generated expression
@@ -70,7 +70,7 @@ Expr Generate(Rng& rng, int depth) {
 }
 
 TEST(UrscriptRandomized, ArithmeticMatchesTheReference) {
-  Rng rng(kSeed, "urscript_expressions");
+  Rng rng(kRandomSeed, "urscript_expressions");
   int ints = 0, floats = 0;
   for (int k = 0; k < kExpressions; ++k) {
     const Expr e = Generate(rng, 0);
@@ -99,7 +99,7 @@ TEST(UrscriptRandomized, ArithmeticMatchesTheReference) {
 }
 
 TEST(UrscriptRandomized, SleepLastsWholeCyclesRoundedUp) {
-  Rng rng(kSeed, "urscript_sleeps");
+  Rng rng(kRandomSeed, "urscript_sleeps");
   for (int k = 0; k < kSleeps; ++k) {
     const double period_s = rng.Uniform() < 0.5 ? 0.002 : 0.008;
     // a whole number of microseconds, so the text is the value
