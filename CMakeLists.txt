@@ -54,12 +54,24 @@ if(TELETWIN_SANITIZE)
   set(TELETWIN_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_compile_options(${TELETWIN_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
-  # what a test process (and the teletwin it starts) runs with
-  set(TELETWIN_SANITIZE_ENV
-      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0"
-      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0"
-      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  # what a test process (and the teletwin it starts) runs with: ASAN_OPTIONS from ctest (one
+  # variable: a list would be split into properties by gtest_discover_tests), the LeakSanitizer
+  # suppressions and UBSan's options compiled into every executable (teletwin_sanitizer_defaults)
+  set(TELETWIN_SANITIZE_ENV "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0")
+  add_library(teletwin_sanitizer_defaults INTERFACE)
+  set(TELETWIN_SANITIZER_DEFAULTS_SRC ${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/sanitizer_defaults.cpp)
+  target_sources(teletwin_sanitizer_defaults INTERFACE ${TELETWIN_SANITIZER_DEFAULTS_SRC})
+  target_compile_definitions(teletwin_sanitizer_defaults INTERFACE
+    TELETWIN_LSAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
 endif()
+# links the sanitizers' defaults into an executable of a TELETWIN_SANITIZE build (compiled on its
+# own, outside the target's unity batches)
+function(teletwin_sanitizer_defaults target)
+  if(TARGET teletwin_sanitizer_defaults)
+    target_link_libraries(${target} PRIVATE teletwin_sanitizer_defaults)
+    set_source_files_properties(${TELETWIN_SANITIZER_DEFAULTS_SRC} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
+endfunction()
 
 set(TELETWIN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/teletwin_version.h @ONLY)

@@ -19,11 +19,12 @@ function(teletwin_fuzz_target name)
   target_compile_options(${name} PRIVATE ${fuzz_flags})
   target_link_options(${name} PRIVATE ${fuzz_flags})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
+  teletwin_sanitizer_defaults(${name})
   set_property(GLOBAL APPEND PROPERTY TELETWIN_FUZZ_TARGETS ${name})
 endfunction()
 
 # the scenario reader's YAML rules and --set
-teletwin_fuzz_target(fuzz_yaml SOURCES ${src}/scenario/yaml_reader.cpp LIBS yaml-cpp)
+teletwin_fuzz_target(fuzz_yaml SOURCES ${src}/scenario/yaml_reader.cpp LIBS yaml-cpp Eigen3::Eigen)
 # overlays.jsonl lines: OverlaysFromJson and CameraFromJson
 teletwin_fuzz_target(fuzz_overlays SOURCES ${src}/scenario/overlay_json.cpp
                      LIBS nlohmann_json::nlohmann_json Eigen3::Eigen mujoco::mujoco)

@@ -30,6 +30,7 @@ foreach(dir ${test_dirs})
     teletwin_unity(tests_${suite})
   endif()
   target_link_libraries(tests_${suite} PRIVATE ${teletwin_layers} GTest::gtest GTest::gmock GTest::gtest_main)
+  teletwin_sanitizer_defaults(tests_${suite})
   target_include_directories(tests_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(tests_${suite} PRIVATE
     TELETWIN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -2,6 +2,7 @@
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(teletwin ${app_srcs})
 teletwin_unity(teletwin)
+teletwin_sanitizer_defaults(teletwin)
 get_property(teletwin_layers GLOBAL PROPERTY TELETWIN_LAYERS)
 target_link_libraries(teletwin PRIVATE ${teletwin_layers})
 target_include_directories(teletwin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
