@@ -59,17 +59,16 @@ if(TELETWIN_SANITIZE)
   # suppressions and UBSan's options compiled into every executable (teletwin_sanitizer_defaults)
   set(TELETWIN_SANITIZE_ENV "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0")
   add_library(teletwin_sanitizer_defaults INTERFACE)
-  set(TELETWIN_SANITIZER_DEFAULTS_SRC ${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/sanitizer_defaults.cpp)
+  set(TELETWIN_SANITIZER_DEFAULTS_SRC ${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizer_defaults.cpp)
   target_sources(teletwin_sanitizer_defaults INTERFACE ${TELETWIN_SANITIZER_DEFAULTS_SRC})
-  target_compile_definitions(teletwin_sanitizer_defaults INTERFACE
-    TELETWIN_LSAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
 endif()
 # links the sanitizers' defaults into an executable of a TELETWIN_SANITIZE build (compiled on its
 # own, outside the target's unity batches)
 function(teletwin_sanitizer_defaults target)
   if(TARGET teletwin_sanitizer_defaults)
     target_link_libraries(${target} PRIVATE teletwin_sanitizer_defaults)
-    set_source_files_properties(${TELETWIN_SANITIZER_DEFAULTS_SRC} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    set_source_files_properties(${TELETWIN_SANITIZER_DEFAULTS_SRC} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+      COMPILE_DEFINITIONS TELETWIN_LSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
   endif()
 endfunction()
 

@@ -130,7 +130,7 @@ TEST(Fastrak, GarbageTruncatedRecordsAndNanAreSkippedAndCounted) {
   OperatorFrame f;
   ASSERT_TRUE(ReadUntil(d, f, [](DeviceStatus s, const OperatorFrame&) { return s == DeviceStatus::kOk; }));
   // line noise, a record cut short, a record with NaN, a position far out of range
-  emu.Inject(std::string("\xff\x13 noise 0 9\x00", 15));
+  emu.Inject(std::string("\xff\x13 noise 0 9\x00", 13));  // the 13 bytes, their NUL included (ASan found 15)
   emu.Inject(emu.Record(1).substr(0, 20));
   ASSERT_TRUE(WaitFor(kWait, [&] { d.Read(0, f); return d.Counters().garbage_bytes > 20; }));
   emu.NextNan(1);

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include <array>
+
 #include <cmath>
 
 #include "core/byte_io.h"
@@ -92,6 +96,27 @@ TEST(Rtde, VariableTableTypes) {
   EXPECT_EQ(FindInput("actual_q"), nullptr);  // an output is not an input
   for (const RtdeVariable* v : AllOutputs()) EXPECT_GT(TypeSize(v->type), 0u) << v->name;
   EXPECT_GT(AllOutputs().size(), 300u);
+}
+
+TEST(Rtde, IntegerFieldsPackedFromOutOfRangeValuesAreLimitedNotUndefined) {
+  // a double outside an integer type's range (or NaN) is limited to it, not cast (UBSan: a cast
+  // of -2.25 to uint32 is undefined behaviour)
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::pair<RtdeType, std::array<double, 2>> cases[] = {
+      {RtdeType::kUint32, {-2.25, 0}}, {RtdeType::kUint32, {1e20, 4294967295.0}}, {RtdeType::kUint32, {nan, 0}},
+      {RtdeType::kInt32, {-1e20, -2147483648.0}}, {RtdeType::kInt32, {1e20, 2147483647.0}}, {RtdeType::kInt32, {-7.9, -7}},
+      {RtdeType::kUint8, {300, 255}}, {RtdeType::kUint8, {-1, 0}}, {RtdeType::kVector6Uint32, {-1, 0}},
+      {RtdeType::kVector6Int32, {3e9, 2147483647.0}}};
+  for (const auto& [t, c] : cases) {
+    RtdeValue v;
+    v.v.fill(c[0]);
+    std::string bytes;
+    Pack(t, v, bytes);
+    std::string_view in(bytes);
+    RtdeValue back;
+    ASSERT_TRUE(Unpack(t, in, &back)) << TypeName(t);
+    EXPECT_EQ(back.v[0], c[1]) << TypeName(t) << " from " << c[0];
+  }
 }
 
 TEST(Rtde, PackUnpackRoundTripEveryType) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -179,24 +180,37 @@ std::optional<RtdeType> ParseType(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+// a double into an integer field: truncated toward zero as a cast, but limited to the type's
+// range and NaN as 0 (a cast of a value outside the range is undefined behaviour; UBSan found
+// -2.25 cast to uint32)
+template <typename I>
+I ToWireInt(double x) {
+  if (std::isnan(x)) return 0;
+  if (x <= static_cast<double>(std::numeric_limits<I>::min())) return std::numeric_limits<I>::min();
+  if (x >= static_cast<double>(std::numeric_limits<I>::max())) return std::numeric_limits<I>::max();
+  return static_cast<I>(x);
+}
+}  // namespace
+
 void Pack(RtdeType t, const RtdeValue& value, std::string& out) {
   ByteWriter w(out);
   switch (t) {
     case RtdeType::kBool: w.Bool(value.v[0] != 0); break;
-    case RtdeType::kUint8: w.U8(static_cast<uint8_t>(value.v[0])); break;
-    case RtdeType::kUint32: w.U32(static_cast<uint32_t>(value.v[0])); break;
+    case RtdeType::kUint8: w.U8(ToWireInt<uint8_t>(value.v[0])); break;
+    case RtdeType::kUint32: w.U32(ToWireInt<uint32_t>(value.v[0])); break;
     case RtdeType::kUint64: w.U64(value.u64); break;
-    case RtdeType::kInt32: w.I32(static_cast<int32_t>(value.v[0])); break;
+    case RtdeType::kInt32: w.I32(ToWireInt<int32_t>(value.v[0])); break;
     case RtdeType::kDouble: w.F64(value.v[0]); break;
     case RtdeType::kVector3d:
     case RtdeType::kVector6d:
       for (size_t k = 0; k < Dim(t); ++k) w.F64(value.v[k]);
       break;
     case RtdeType::kVector6Int32:
-      for (size_t k = 0; k < 6; ++k) w.I32(static_cast<int32_t>(value.v[k]));
+      for (size_t k = 0; k < 6; ++k) w.I32(ToWireInt<int32_t>(value.v[k]));
       break;
     case RtdeType::kVector6Uint32:
-      for (size_t k = 0; k < 6; ++k) w.U32(static_cast<uint32_t>(value.v[k]));
+      for (size_t k = 0; k < 6; ++k) w.U32(ToWireInt<uint32_t>(value.v[k]));
       break;
   }
 }
