@@ -49,7 +49,7 @@ step() {
   local verdict=ok
   [ $rc -ne 0 ] && verdict="FAILED (exit $rc)" && failed=1
   summary+=("$(awk -v n="$name" -v v="$verdict" -v w="$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" -v c="$(( (c1 - c0) / $(getconf CLK_TCK) ))" \
-               'BEGIN { printf "%-34s %-18s %7.0f s wall %7d s CPU", n, v, w, c }')")
+               'BEGIN { printf "%-40s %-18s %7.0f s wall %7d s CPU", n, v, w, c }')")
 }
 
 # the sanitizer build (clang, ASan + UBSan, -O1) serves both the `sanitize` test suites and the
