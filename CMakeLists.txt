@@ -9,6 +9,15 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# build type Sanitize, for -DTELETWIN_SANITIZE=ON (scripts/quickstart.sh test): -O1 with line
+# tables only, which the sanitizers' reports need, at a fraction of a debug build's compile time
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(teletwin_line_tables -gline-tables-only)
+else()
+  set(teletwin_line_tables -g1)
+endif()
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 ${teletwin_line_tables}")
+set(CMAKE_C_FLAGS_SANITIZE "-O1 ${teletwin_line_tables}")
 
 option(TELETWIN_BUILD_TESTS "build the GoogleTest suite" ON)
 option(TELETWIN_BUILD_BENCH "build the Google Benchmark targets" ON)
@@ -17,6 +26,12 @@ option(TELETWIN_BUILD_BENCH "build the Google Benchmark targets" ON)
 option(TELETWIN_SANITIZE "build with -fsanitize=address,undefined" OFF)
 # libFuzzer targets of the input parsers (fuzz/CMakeLists.txt; clang only)
 option(TELETWIN_FUZZ "build the libFuzzer targets (clang)" OFF)
+# Unity build (CMake's UNITY_BUILD, batches of TELETWIN_UNITY_BATCH sources of one target in one
+# translation unit): a fresh build compiles each heavy header (Eigen, nlohmann/json, yaml-cpp,
+# GoogleTest, MuJoCo) once per batch instead of once per file. scripts/quickstart.sh (and so CI)
+# builds this way; off by default because an edit then recompiles the whole batch.
+option(TELETWIN_UNITY_BUILD "compile each target's sources in batches (fresh builds, CI)" OFF)
+set(TELETWIN_UNITY_BATCH 8 CACHE STRING "sources per unity batch (TELETWIN_UNITY_BUILD)")
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -39,12 +54,23 @@ if(TELETWIN_SANITIZE)
   set(TELETWIN_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_compile_options(${TELETWIN_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
-  # what a test process (and the teletwin it starts) runs with
-  set(TELETWIN_SANITIZE_ENV
-      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0"
-      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0"
-      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  # what a test process (and the teletwin it starts) runs with: ASAN_OPTIONS from ctest (one
+  # variable: a list would be split into properties by gtest_discover_tests), the LeakSanitizer
+  # suppressions and UBSan's options compiled into every executable (teletwin_sanitizer_defaults)
+  set(TELETWIN_SANITIZE_ENV "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0")
+  add_library(teletwin_sanitizer_defaults INTERFACE)
+  set(TELETWIN_SANITIZER_DEFAULTS_SRC ${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizer_defaults.cpp)
+  target_sources(teletwin_sanitizer_defaults INTERFACE ${TELETWIN_SANITIZER_DEFAULTS_SRC})
 endif()
+# links the sanitizers' defaults into an executable of a TELETWIN_SANITIZE build (compiled on its
+# own, outside the target's unity batches)
+function(teletwin_sanitizer_defaults target)
+  if(TARGET teletwin_sanitizer_defaults)
+    target_link_libraries(${target} PRIVATE teletwin_sanitizer_defaults)
+    set_source_files_properties(${TELETWIN_SANITIZER_DEFAULTS_SRC} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+      COMPILE_DEFINITIONS TELETWIN_LSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
+  endif()
+endfunction()
 
 set(TELETWIN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/teletwin_version.h @ONLY)

@@ -19,11 +19,12 @@ function(teletwin_fuzz_target name)
   target_compile_options(${name} PRIVATE ${fuzz_flags})
   target_link_options(${name} PRIVATE ${fuzz_flags})
   target_link_libraries(${name} PRIVATE ${F_LIBS})
+  teletwin_sanitizer_defaults(${name})
   set_property(GLOBAL APPEND PROPERTY TELETWIN_FUZZ_TARGETS ${name})
 endfunction()
 
 # the scenario reader's YAML rules and --set
-teletwin_fuzz_target(fuzz_yaml SOURCES ${src}/scenario/yaml_reader.cpp LIBS yaml-cpp)
+teletwin_fuzz_target(fuzz_yaml SOURCES ${src}/scenario/yaml_reader.cpp LIBS yaml-cpp Eigen3::Eigen)
 # overlays.jsonl lines: OverlaysFromJson and CameraFromJson
 teletwin_fuzz_target(fuzz_overlays SOURCES ${src}/scenario/overlay_json.cpp
                      LIBS nlohmann_json::nlohmann_json Eigen3::Eigen mujoco::mujoco)
@@ -45,6 +46,13 @@ teletwin_fuzz_target(fuzz_urscript SOURCES ${urscript_srcs} LIBS Eigen3::Eigen)
 teletwin_fuzz_target(fuzz_fastrak SOURCES ${src}/devices/drivers/fastrak.cpp ${src}/devices/drivers/stream_driver.cpp LIBS Eigen3::Eigen)
 teletwin_fuzz_target(fuzz_glove SOURCES ${src}/devices/drivers/glove_5dt.cpp ${src}/devices/drivers/stream_driver.cpp
                      ${src}/core/atomic_file.cpp LIBS Eigen3::Eigen)
+
+# evdev joystick records (struct input_event) through the driver's decoder
+teletwin_fuzz_target(fuzz_evdev SOURCES ${src}/devices/drivers/evdev_joystick.cpp ${src}/devices/drivers/stream_driver.cpp
+                     ${src}/core/atomic_file.cpp LIBS Eigen3::Eigen)
+# the URDF importer's readers: the soundness check, the <teletwin> extension, urdfdom's parser
+teletwin_fuzz_target(fuzz_urdf SOURCES ${src}/importer/urdf_check.cpp ${src}/importer/teletwin_extension.cpp
+                     LIBS urdfdom::urdfdom_model Eigen3::Eigen)
 
 get_property(targets GLOBAL PROPERTY TELETWIN_FUZZ_TARGETS)
 add_custom_target(fuzz_targets DEPENDS ${targets})

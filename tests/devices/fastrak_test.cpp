@@ -16,6 +16,7 @@ namespace teletwin {
 namespace {
 
 using test::FastrakEmulator;
+using test::kWait;
 using test::Pty;
 using test::TempDir;
 using test::WaitFor;
@@ -23,7 +24,6 @@ using test::WaitFor;
 constexpr double kInch = 0.0254;
 constexpr double kFloatTol = 1e-6;   // float32 positions, in metres
 constexpr double kAsciiTol = 0.006 * kInch;  // %7.2f: half a hundredth of an inch
-constexpr double kWait = 5.0;        // wall-time bound of every wait, s
 
 FastrakConfig Config(const std::string& device, FastrakFormat format = FastrakFormat::kBinary) {
   FastrakConfig c;
@@ -130,7 +130,7 @@ TEST(Fastrak, GarbageTruncatedRecordsAndNanAreSkippedAndCounted) {
   OperatorFrame f;
   ASSERT_TRUE(ReadUntil(d, f, [](DeviceStatus s, const OperatorFrame&) { return s == DeviceStatus::kOk; }));
   // line noise, a record cut short, a record with NaN, a position far out of range
-  emu.Inject(std::string("\xff\x13 noise 0 9\x00", 15));
+  emu.Inject(std::string("\xff\x13 noise 0 9\x00", 13));  // the 13 bytes, their NUL included (ASan found 15)
   emu.Inject(emu.Record(1).substr(0, 20));
   ASSERT_TRUE(WaitFor(kWait, [&] { d.Read(0, f); return d.Counters().garbage_bytes > 20; }));
   emu.NextNan(1);
