@@ -47,6 +47,8 @@ class FastrakEmulator {
   void NextNan(int station) { nan_station_ = station; }
   // stops output without telling the host (a device that falls silent)
   void Mute(bool on) { mute_ = on; }
+  // bytes written to the host so far
+  uint64_t BytesSent() const { return bytes_sent_; }
   // stops one station's records (its receiver unplugged)
   void MuteStation(int station, bool on) { muted_stations_ = on ? (muted_stations_ | (1u << (station - 1))) : (muted_stations_ & ~(1u << (station - 1))); }
   std::string Log() {
@@ -115,7 +117,9 @@ class FastrakEmulator {
     }
     return out;
   }
-  void Send(const std::string& s) { WriteAll(fd_, s.data(), s.size()); }
+  void Send(const std::string& s) {
+    if (WriteAll(fd_, s.data(), s.size())) bytes_sent_ += s.size();
+  }
 
   void Command(const std::string& cmd) {
     const char c = cmd[0];
@@ -193,6 +197,7 @@ class FastrakEmulator {
   unsigned active_;
   double rate_hz_;
   std::thread thread_;
+  std::atomic<uint64_t> bytes_sent_{0};
   std::atomic<bool> stop_{false}, mute_{false}, continuous_{false}, binary_{false}, centimetres_{false};
   std::atomic<int> nan_station_{0}, records_{0};
   std::atomic<unsigned> muted_stations_{0};

@@ -225,8 +225,11 @@ TEST(Fastrak, FloodIsDrainedInBoundedReadsKeepingTheLatest) {
   d.Start();
   OperatorFrame f;
   ASSERT_TRUE(ReadUntil(d, f, [](DeviceStatus s, const OperatorFrame&) { return s == DeviceStatus::kOk; }));
-  // let a backlog build up, then one Read takes at most the bound
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // let a backlog of several read bounds build up (waiting for the emulator's bytes, not for a
+  // fixed time, so a loaded machine only makes it slower), then one Read takes at most the bound
+  const uint64_t sent_at_ok = emu.BytesSent();
+  ASSERT_TRUE(WaitFor(5.0, [&] { return emu.BytesSent() - sent_at_ok >= 4 * 2048u; }))
+      << "the emulator wrote " << emu.BytesSent() - sent_at_ok << " bytes in 5 s";
   const uint64_t before = d.Counters().bytes;
   d.Read(1, f);
   EXPECT_LE(d.Counters().bytes - before, 2048u + 4096u);
