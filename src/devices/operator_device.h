@@ -31,6 +31,12 @@ enum Button : uint32_t {
   kButtonRightMenu = 1u << 1,
   kButtonStylus1 = 1u << 2,
   kButtonStylus2 = 1u << 3,
+  // jog mode of the keyboard and teach box (seed 000 section 4.2; a MELFA teach box's XYZ / TOOL /
+  // JOINT modes): none set = XYZ (world axes). Bits that were 0 in every earlier operator.csv, so old
+  // recordings replay as XYZ jogs
+  kButtonJogJoint = 1u << 4,   // JOINT mode: the X/Y/Z jog keys jog J1/J2/J3 (with kButtonJogAbc: J4/J5/J6)
+  kButtonJogTool = 1u << 5,    // TOOL mode: X/Y/Z and A/B/C act along and about the tool's axes
+  kButtonJogAbc = 1u << 6,     // the X/Y/Z jog keys act as A/B/C (rotation about x, y, z), or J4..J6
   // the buttons of a joystick, gamepad or 6-DoF mouse, in the device's order (docs/DEVICES.md)
   kButtonDevice0 = 1u << 8,    // ... kButtonDevice0 << 15 (16 buttons)
   // jog keys of the keyboard and teach box (seed 000 section 4.2): held while the bit is set

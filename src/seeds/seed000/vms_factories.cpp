@@ -136,6 +136,11 @@ std::unique_ptr<Plugin> MakeJog(const PluginSpec& spec, TrialContext& ctx) {
   double joint_deg_s = RadToDeg(task.joint_speed_rad_s);
   p.Number("joint_speed_deg_s", joint_deg_s, 0.1, 360);
   task.joint_speed_rad_s = DegToRad(joint_deg_s);
+  // A/B/C (orientation) jog speed of a device's keys (a keyboard, or a replay of one): 10 deg/s,
+  // chosen (not in the thesis): the fingers' 88 mm flange-to-tcp lever then sweeps 1.5 cm/s, about
+  // the 2 cm/s fine jog, so a tool turn is as controllable as a fine position jog
+  double ang_deg_s = 10;
+  p.Number("ang_speed_deg_s", ang_deg_s, 0.1, 360);
   const vms::HumanParams hp = ReadSubject(p, nullptr);
   // the subject's own margin unless the scenario fixes one
   task.clearance_m = hp.obstacle_margin_m;
@@ -149,7 +154,8 @@ std::unique_ptr<Plugin> MakeJog(const PluginSpec& spec, TrialContext& ctx) {
   auto jog = std::make_unique<vms::JogPlugin>(spec.name, c, ctx.m, &ctx.port, std::move(op));
   // a person at a real keyboard (operator.driver: keyboard) or a replay of one jogs instead of
   // the model
-  if (ctx.operator_device) jog->UseDevice(ctx.operator_device, task.jog_speed_m_s, task.fine_speed_m_s);
+  if (ctx.operator_device)
+    jog->UseDevice(ctx.operator_device, {task.jog_speed_m_s, task.fine_speed_m_s, DegToRad(ang_deg_s), task.joint_speed_rad_s});
   return jog;
 }
 
