@@ -205,6 +205,22 @@ TEST(Keyboard, KeysHeldWhileRepeatingThenReleased) {
   EXPECT_GE(m.at("operator.ignored_keys"), 3);
 }
 
+TEST(Keyboard, JogModesAndOrientationKeys) {
+  // seed 000's jog modes: 1/2/3 latch XYZ, JOINT, TOOL; u/j i/k o/l are A/B/C (J4..J6 in JOINT)
+  Keys k;
+  EXPECT_EQ(k.Type("u"), kButtonJogXPlus | kButtonJogAbc);
+  EXPECT_EQ(k.Type("L"), kButtonJogXPlus | kButtonJogZMinus | kButtonJogAbc | kButtonJogFine);
+  // a key of the other group brings the A/B/C keys up (the frame carries one group)
+  EXPECT_EQ(k.Type("w"), kButtonJogYPlus);
+  EXPECT_EQ(k.Type("2"), kButtonJogJoint);  // a mode change stops the jog
+  EXPECT_EQ(k.Type("r"), kButtonJogJoint | kButtonJogZPlus);
+  EXPECT_EQ(k.At(100.6), kButtonJogJoint);  // released; the mode stays
+  EXPECT_EQ(k.Type("k"), kButtonJogJoint | kButtonJogYMinus | kButtonJogAbc);
+  EXPECT_EQ(k.Type(" "), kButtonJogJoint);  // space releases the keys, not the mode
+  EXPECT_EQ(k.Type("3d"), kButtonJogTool | kButtonJogXPlus);
+  EXPECT_EQ(k.Type("1"), 0u);
+}
+
 TEST(Keyboard, ToggleModeAndTheTerminalRestored) {
   termios before{};
   {

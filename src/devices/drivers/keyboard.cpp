@@ -12,6 +12,8 @@ namespace {
 
 constexpr uint32_t kJogMask = kButtonJogXPlus | kButtonJogXMinus | kButtonJogYPlus | kButtonJogYMinus | kButtonJogZPlus |
                               kButtonJogZMinus;
+// the latched jog mode (kept by space and by releases)
+constexpr uint32_t kModeMask = kButtonJogJoint | kButtonJogTool;
 // the bit's slot in last_press_s_ (bits 24..30)
 int Slot(uint32_t bit) { return __builtin_ctz(bit) - 24; }
 // the opposite direction of a jog bit
@@ -37,6 +39,13 @@ uint32_t JogBitOfKey(char key, bool& fine) {
     case 's': return kButtonJogYMinus;
     case 'r': return kButtonJogZPlus;
     case 'f': return kButtonJogZMinus;
+    // A/B/C (rotation about x, y, z; J4/J5/J6 in joint mode): the X/Y/Z bits with kButtonJogAbc
+    case 'u': return kButtonJogXPlus | kButtonJogAbc;
+    case 'j': return kButtonJogXMinus | kButtonJogAbc;
+    case 'i': return kButtonJogYPlus | kButtonJogAbc;
+    case 'k': return kButtonJogYMinus | kButtonJogAbc;
+    case 'o': return kButtonJogZPlus | kButtonJogAbc;
+    case 'l': return kButtonJogZMinus | kButtonJogAbc;
     default: return 0;
   }
 }
@@ -96,10 +105,22 @@ void KeyboardDriver::Press(uint32_t bit, bool fine) {
   const double now = NowS();
   uint32_t& b = latest_.buttons;
   if (bit == kButtonJogStop) {
-    b = 0;
+    b &= kModeMask;
     Accept();
     return;
   }
+  if (bit == 0 || (bit & kModeMask) == bit) {
+    // 1/2/3: XYZ, JOINT or TOOL mode (a teach box's mode key): a mode change stops the jog
+    b = bit;
+    Accept();
+    return;
+  }
+  // one key group at a time (X/Y/Z or A/B/C, as the frame carries one): the other group's keys
+  // come up
+  const uint32_t abc = bit & kButtonJogAbc;
+  bit &= ~static_cast<uint32_t>(kButtonJogAbc);
+  if ((b & kButtonJogAbc) != abc) b &= ~(kJogMask | static_cast<uint32_t>(kButtonJogAbc));
+  b |= abc;
   if (config_.toggle && (b & bit) && !fine) {
     b &= ~bit;
   } else {
@@ -146,6 +167,10 @@ void KeyboardDriver::Consume(const uint8_t* bytes, size_t n) {
       Press(kButtonJogStop, false);
       continue;
     }
+    if (c >= '1' && c <= '3') {
+      Press(c == '1' ? 0u : c == '2' ? static_cast<uint32_t>(kButtonJogJoint) : static_cast<uint32_t>(kButtonJogTool), false);
+      continue;
+    }
     bool fine = false;
     if (const uint32_t bit = JogBitOfKey(c, fine)) Press(bit, fine);
     else ++ignored_;
@@ -160,7 +185,7 @@ void KeyboardDriver::BeforeDrain() {
   bool changed = false;
   for (uint32_t bit : {kButtonJogXPlus, kButtonJogXMinus, kButtonJogYPlus, kButtonJogYMinus, kButtonJogZPlus, kButtonJogZMinus})
     if ((b & bit) && now - last_press_s_[Slot(bit)] > config_.hold_s) b &= ~bit, changed = true;
-  if (changed && !(b & kJogMask)) b = 0;
+  if (changed && !(b & kJogMask)) b &= kModeMask;
   if (changed) Accept();
 }
 

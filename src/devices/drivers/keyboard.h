@@ -6,7 +6,9 @@
 // autorepeat, never releases: a key counts as held until hold_s after its last repeat (longer
 // than the terminal's autorepeat delay), or, with `toggle`, from one press to the next.
 // Keys: d/a +X/-X, w/s +Y/-Y, r/f +Z/-Z, the arrows (right/left X, up/down Y), Page Up/Down Z;
-// capitals (Shift) jog at the fine speed; space releases everything.
+// u/j, i/k, o/l: A+/A-, B+/B-, C+/C- (rotation about x, y, z; J4/J5/J6 in JOINT mode), one group
+// (X/Y/Z or A/B/C) at a time; 1, 2, 3: XYZ, JOINT (X/Y/Z keys jog J1/J2/J3), TOOL mode, latched;
+// capitals (Shift) jog at the fine speed; space releases every key (the mode stays).
 
 #include <termios.h>
 
@@ -24,7 +26,8 @@ struct KeyboardConfig {
   DriverTiming timing;              // event_driven is set
 };
 
-// the jog bit of one key, 0 for a key that is not a jog key; `fine` is set for capitals
+// the jog bit of one key (with kButtonJogAbc for A/B/C), 0 for a key that is not a jog key;
+// `fine` is set for capitals
 uint32_t JogBitOfKey(char key, bool& fine);
 // held jog directions of a frame, -1, 0 or +1 per axis (x, y, z)
 std::array<int, 3> JogDirections(uint32_t buttons);
