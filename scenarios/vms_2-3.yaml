@@ -23,6 +23,9 @@ plugins:
     target_tolerance_m: 0.008  # per-axis aim at a ball centre (chosen: well inside the 2 cm ball the monitor counts)
     via_tolerance_m: 0.03      # per-axis aim at a via point above the obstacles (chosen)
     still_speed_m_s: 0.004     # the subject judges a position once the tip looks still (chosen)
+    strategy: xyz              # XYZ jog only; joint_swing: J1 joint jog over the obstacles (D19)
+    # joint_speed_deg_s: the default 0.2094 rad/s (12 deg/s, chosen: the XYZ jog speed at the balls' 0.5 m radius)
+    ang_speed_deg_s: 10        # A/B/C orientation jog of a real keyboard (chosen: 1.5 cm/s at the 88 mm tcp lever, about the fine jog)
     subjects: config/subjects_seed000.yaml
     subject: 2        # Table 4.2 subject C; the experiment sets it per subject
     subject_seed: 1
