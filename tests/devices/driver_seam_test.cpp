@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 
 #include "devices/operator_recording.h"
@@ -125,6 +126,32 @@ TEST(KeyboardBaseline, RealKeysJogTheRobotInVms15) {
   EXPECT_EQ(r.metrics.at("jog.key_presses"), 1);
   EXPECT_GT(r.metrics.at("jog.jog_time_s"), 0.9);
   EXPECT_EQ(r.metrics.at("operator.key_presses"), 1);
+}
+
+// JOINT mode from a real keyboard: `2` then `r` (toggle: held) jogs J3 alone at the joint jog speed
+TEST(KeyboardBaseline, JointModeKeysJogOneJointInVms15) {
+  unsetenv("TELETWIN_DATA_DIR");
+  test::Pty pty;
+  ScenarioConfig s = LoadScenario(DataPath("scenarios/vms_1-5.yaml"),
+                                  {"duration_s=1.0", "operator.driver=keyboard", "operator.device=" + pty.SlavePath(),
+                                   "operator.keys=toggle", "expect_termination=any"});
+  Trial trial(s);
+  test::WriteAll(pty.Master(), "2r", 2);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const mjModel* m = trial.Model();
+  const char* names[6] = {"J1", "J2", "J3", "J4", "J5", "J6"};
+  std::array<double, 6> q0{};
+  for (int k = 0; k < 6; ++k) q0[k] = trial.Data()->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, names[k])]];
+  const TrialResult r = trial.Run();
+  EXPECT_EQ(r.outcome.reason, "duration") << r.outcome.detail;
+  const double jog_s = r.metrics.at("jog.jog_time_s");
+  EXPECT_GT(jog_s, 0.9);
+  for (int k = 0; k < 6; ++k) {
+    const double dq = trial.Data()->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, names[k])]] - q0[k];
+    // J3 at the scenario's 0.2094 rad/s (12 deg/s) less the servo's few cycles of lag; the others held
+    if (k == 2) EXPECT_NEAR(dq, 0.2094 * jog_s, 0.2094 * 0.1) << names[k];
+    else EXPECT_NEAR(dq, 0.0, 2e-3) << names[k];
+  }
 }
 
 }  // namespace
