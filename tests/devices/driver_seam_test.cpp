@@ -109,19 +109,28 @@ TEST_F(DriverSeam, SilentDeviceStopsTheTrialSafelyAndTheSessionReplays) {
 namespace teletwin {
 namespace {
 
-// seed 000's keyboard baseline with a person at a real keyboard: the scenario vms_1-5 with
-// operator.driver keyboard; held keys jog the robot's tcp exactly as the model's keys would
-TEST(KeyboardBaseline, RealKeysJogTheRobotInVms15) {
-  unsetenv("TELETWIN_DATA_DIR");
+// seed 000's keyboard baseline with a person at a real keyboard: the scenario vms_1-5 (1 s) with
+// operator.driver keyboard on a pty, in toggle mode (one press holds a key)
+struct Vms15AtAKeyboard {
   test::Pty pty;
-  ScenarioConfig s = LoadScenario(DataPath("scenarios/vms_1-5.yaml"),
-                                  {"duration_s=1.0", "operator.driver=keyboard", "operator.device=" + pty.SlavePath(),
-                                   "operator.keys=toggle", "expect_termination=any"});
-  Trial trial(s);
-  // Z+ held (toggle mode: one press) from the start
-  test::WriteAll(pty.Master(), "r", 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  const TrialResult r = trial.Run();
+  Trial trial;
+  Vms15AtAKeyboard()
+      : trial((unsetenv("TELETWIN_DATA_DIR"),
+               LoadScenario(DataPath("scenarios/vms_1-5.yaml"),
+                            {"duration_s=1.0", "operator.driver=keyboard", "operator.device=" + pty.SlavePath(),
+                             "operator.keys=toggle", "expect_termination=any"}))) {}
+  // the keys typed before the trial runs
+  void Type(const std::string& keys) {
+    test::WriteAll(pty.Master(), keys.data(), keys.size());
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+};
+
+// held keys jog the robot's tcp exactly as the model's keys would
+TEST(KeyboardBaseline, RealKeysJogTheRobotInVms15) {
+  Vms15AtAKeyboard k;
+  k.Type("r");  // Z+ held from the start
+  const TrialResult r = k.trial.Run();
   EXPECT_EQ(r.outcome.reason, "duration") << r.outcome.detail;
   EXPECT_EQ(r.metrics.at("jog.key_presses"), 1);
   EXPECT_GT(r.metrics.at("jog.jog_time_s"), 0.9);
@@ -130,14 +139,9 @@ TEST(KeyboardBaseline, RealKeysJogTheRobotInVms15) {
 
 // JOINT mode from a real keyboard: `2` then `r` (toggle: held) jogs J3 alone at the joint jog speed
 TEST(KeyboardBaseline, JointModeKeysJogOneJointInVms15) {
-  unsetenv("TELETWIN_DATA_DIR");
-  test::Pty pty;
-  ScenarioConfig s = LoadScenario(DataPath("scenarios/vms_1-5.yaml"),
-                                  {"duration_s=1.0", "operator.driver=keyboard", "operator.device=" + pty.SlavePath(),
-                                   "operator.keys=toggle", "expect_termination=any"});
-  Trial trial(s);
-  test::WriteAll(pty.Master(), "2r", 2);
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  Vms15AtAKeyboard k;
+  k.Type("2r");
+  Trial& trial = k.trial;
   const mjModel* m = trial.Model();
   const char* names[6] = {"J1", "J2", "J3", "J4", "J5", "J6"};
   std::array<double, 6> q0{};

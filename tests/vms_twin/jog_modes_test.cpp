@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "devices/operator_device.h"
@@ -48,6 +49,15 @@ struct Fk {
     return R;
   }
 };
+
+// one X/Y/Z (rotate false) or A/B/C (rotate true) key of `axis` held in an XYZ or TOOL jog
+JogCommand CartesianKey(JogMode mode, int axis, bool rotate, double speed) {
+  JogCommand cmd;
+  cmd.mode = mode;
+  (rotate ? cmd.rot : cmd.lin)[axis] = 1;
+  (rotate ? cmd.ang_speed_rad_s : cmd.speed_m_s) = speed;
+  return cmd;
+}
 
 double AngleBetween(const Mat3& A, const Mat3& B) { return Eigen::AngleAxisd(A * B.transpose()).angle(); }
 
@@ -98,14 +108,12 @@ TEST(JogModes, AnOrientationJogTurnsTheToolAboutTheWorldAxisAndKeepsTheToolPoint
   const Vec3 p0 = fk.P();
   const Mat3 R0 = fk.R();
   const double w = DegToRad(10), t = 1.5;
+  double worst_drift = 0, worst_angle = 0;
   for (int axis = 0; axis < 3; ++axis) {
     for (JogMode mode : {JogMode::kXyz, JogMode::kTool}) {
       JogController c(model.get(), {});
       c.Start(StartPose());
-      JogCommand cmd;
-      cmd.mode = mode;
-      cmd.rot[axis] = 1;
-      cmd.ang_speed_rad_s = w;
+      const JogCommand cmd = CartesianKey(mode, axis, true, w);
       double drift = 0;
       for (int i = 0; i < Cycles(t); ++i) {
         ASSERT_EQ(c.Step(cmd), JogController::Result::kMoved);
@@ -114,13 +122,17 @@ TEST(JogModes, AnOrientationJogTurnsTheToolAboutTheWorldAxisAndKeepsTheToolPoint
       }
       const Mat3 turn = Eigen::AngleAxisd(w * kDt * Cycles(t), Vec3::Unit(axis)).toRotationMatrix();
       const Mat3 want = mode == JogMode::kXyz ? Mat3(turn * R0) : Mat3(R0 * turn);
-      // the tool point stays within 0.5 mm (it is held, the DLS step corrects it every cycle)
-      EXPECT_LT(drift, 5e-4) << ToString(mode) << " axis " << axis;
-      // the orientation follows the jog within one cycle's increment (0.07 deg) plus 0.05 deg
-      EXPECT_LT(AngleBetween(fk.R(), want), w * kDt + DegToRad(0.05)) << ToString(mode) << " axis " << axis;
+      // the tool point stays within 0.01 mm (it is held, the DLS step corrects it every cycle;
+      // measured: about 1 um)
+      EXPECT_LT(drift, 1e-5) << ToString(mode) << " axis " << axis;
+      // the orientation is the jog's to 0.001 deg (the DLS damping leaves about 1e-4 deg)
+      EXPECT_LT(AngleBetween(fk.R(), want), DegToRad(0.001)) << ToString(mode) << " axis " << axis;
       EXPECT_NEAR(AngleBetween(fk.R(), R0), w * kDt * Cycles(t), w * kDt + DegToRad(0.05)) << ToString(mode) << " axis " << axis;
+      worst_drift = std::max(worst_drift, drift), worst_angle = std::max(worst_angle, AngleBetween(fk.R(), want));
     }
   }
+  std::printf("A/B/C jogs, 15 deg: tool point moved at most %.2g mm, orientation off by at most %.2g deg\n",
+              worst_drift * 1e3, worst_angle * 180 / std::numbers::pi);
 }
 
 TEST(JogModes, ToolModeMovesAlongTheToolAxesAndXyzModeAlongTheWorldAxes) {
@@ -134,10 +146,7 @@ TEST(JogModes, ToolModeMovesAlongTheToolAxesAndXyzModeAlongTheWorldAxes) {
     for (JogMode mode : {JogMode::kXyz, JogMode::kTool}) {
       JogController c(model.get(), {});
       c.Start(StartPose());
-      JogCommand cmd;
-      cmd.mode = mode;
-      cmd.lin[axis] = 1;
-      cmd.speed_m_s = v;
+      const JogCommand cmd = CartesianKey(mode, axis, false, v);
       for (int i = 0; i < Cycles(t); ++i) ASSERT_EQ(c.Step(cmd), JogController::Result::kMoved);
       fk.Set(c.Target());
       const Vec3 dir = mode == JogMode::kXyz ? Vec3::Unit(axis) : Vec3(R0.col(axis));
