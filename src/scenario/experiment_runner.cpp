@@ -481,6 +481,8 @@ RunReport RunUnits(const RunPlan& plan, const RunnerOptions& options) {
   size_t next = 0;
   bool stopping = false;
   std::string error;
+  constexpr size_t kNoUnit = static_cast<size_t>(-1);
+  size_t error_unit = kNoUnit;  // the unit `error` names, when a unit failed
   std::fflush(stdout);
   std::fflush(stderr);
   while (true) {
@@ -542,12 +544,16 @@ RunReport RunUnits(const RunPlan& plan, const RunnerOptions& options) {
     } else if (report.interrupted && WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) {
       // ended by the stop: its unit runs again with --resume
     } else {
-      if (error.empty())
+      // of the units that fail before the run stops (the running ones finish), the first in the
+      // plan's order is named, so the message does not depend on which worker ended first
+      if (error.empty() || (error_unit != kNoUnit && w.unit < error_unit)) {
+        error_unit = w.unit;
         error = unit.label + ": " +
                 (!message.empty()              ? message
                  : WIFSIGNALED(status)         ? "the worker was killed by signal " + std::to_string(WTERMSIG(status)) +
                                              " (" + strsignal(WTERMSIG(status)) + ")"
                                                : "the worker exited with status " + std::to_string(WEXITSTATUS(status)));
+      }
       stopping = true;  // the running units finish and are kept
     }
   }
