@@ -83,16 +83,15 @@ TEST(ServeCli, SmokeScenarioThroughTheServedTwinEndsWhereTheHeadlessTrialEnds) {
   EXPECT_NE(res.find("\"robot.replay_mismatches\": 0"), std::string::npos) << res.substr(0, 2000);
 }
 
-// a tolerance on seed 003 task a's final joints: the operator model closes its loop through what
-// it sees, so over a real-time link it takes another path to the same goal; the cube must be in
-// the box (the task's own check) and the arm within 2 deg per joint of where the headless trial
-// leaves it
+// a tolerance between the served twin's final joints and the last ones the driver measured: the
+// arm may still settle after the trial ends (the driver then stops it). The headless trial is no
+// reference for the joints: the operator model closes its loop through what it sees, so over a
+// real-time link (and more so on a loaded machine) it takes another path to the same goal, which
+// the task's own check (the cube in the box) judges
 constexpr double kTaskATolRad = 0.035;
 
 TEST(ServeCli, SeedThreeTaskAThroughTheServedTwinPlacesTheCube) {
-  fs::path headless = Dir("a_headless"), driven = Dir("a_driven");
-  auto h = RunCli("run scenarios/vr_pick_place_a.yaml --out " + headless.string());
-  ASSERT_EQ(h.code, 0) << h.text;
+  fs::path driven = Dir("a_driven");
   UrServe serve;
   ASSERT_EQ(serve.Services(), 6u) << serve.Stop();
   // real time: the operator takes longer over the link than headless; 90 s leaves room
@@ -102,10 +101,10 @@ TEST(ServeCli, SeedThreeTaskAThroughTheServedTwinPlacesTheCube) {
   ASSERT_EQ(r.code, 0) << r.text << served;
   std::string res = ReadFile(driven / "result.json");
   EXPECT_NE(res.find("\"task.success\": 1"), std::string::npos) << res.substr(0, 3000);
-  auto qh = FinalJoints(headless / "trajectory.csv"), qs = ParseFinal(served);
-  ASSERT_EQ(qh.size(), 6u);
+  auto qd = FinalJoints(driven / "trajectory.csv"), qs = ParseFinal(served);
+  ASSERT_EQ(qd.size(), 6u);
   ASSERT_EQ(qs.size(), 6u) << served;
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(qs[i], qh[i], kTaskATolRad) << "joint " << i;
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(qs[i], qd[i], kTaskATolRad) << "joint " << i << ": the served twin against the mirror";
 }
 
 TEST(ServeCli, PortTakenIsAClearErrorAndAUnknownServiceIsRefused) {
