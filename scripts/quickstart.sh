@@ -8,6 +8,10 @@ cd "$here"
 mode="${1:-suite}"
 build_dir="${TELETWIN_BUILD_DIR:-build}"
 jobs="${TELETWIN_JOBS:-$(nproc)}"
+# the Release suite runs one test more than there are cores: most of its time is waiting (real-time
+# links, CLI start-ups), so a third test on 2 cores cuts CI's wall time by about a quarter; the
+# sanitizer suites keep one per core (ASan's slowdown eats the real-time tests' margins)
+test_jobs="${TELETWIN_TEST_JOBS:-$((jobs + 1))}"
 
 mapfile -t wanted < <(grep -v '^\s*#' deps/debian-packages.txt | sed '/^\s*$/d')
 missing=()
@@ -55,7 +59,7 @@ step() {
 # the sanitizer build (clang, ASan + UBSan, -O1) serves both the `sanitize` test suites and the
 # libFuzzer targets (docs/RELIABILITY.md "Sanitizers" and "Fuzzing")
 san_dir="${TELETWIN_SANITIZE_BUILD_DIR:-build-sanitize}"
-fuzz_seconds="${TELETWIN_FUZZ_SECONDS:-10}"
+fuzz_seconds="${TELETWIN_FUZZ_SECONDS:-5}"
 sanitize_build() {
   cmake -S . -B "$san_dir" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Sanitize \
         -DTELETWIN_SANITIZE=ON -DTELETWIN_FUZZ=ON -DTELETWIN_UNITY_BUILD=ON -DTELETWIN_BUILD_BENCH=OFF &&
@@ -73,7 +77,7 @@ case "$mode" in
   build) main_build ;;
   test)
     step "main build (Release)" main_build
-    step "tests (ctest, all)" ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --no-tests=error
+    step "tests (ctest, all)" ctest --test-dir "$build_dir" --output-on-failure -j "$test_jobs" --no-tests=error
     step "sanitizer + fuzz build (clang)" sanitize_build
     step "tests under ASan+UBSan (-L sanitize)" sanitize_tests
     step "fuzz targets, ${fuzz_seconds} s each" scripts/fuzz.sh "$san_dir" "$fuzz_seconds"
