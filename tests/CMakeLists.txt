@@ -86,7 +86,7 @@ endif()
 string(JOIN " " consumer_flags ${TELETWIN_SANITIZE_FLAGS})
 add_test(NAME install.find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/install_check "${consumer_flags}")
+                 ${CMAKE_CURRENT_BINARY_DIR}/install_check "${consumer_flags}" ${CMAKE_CXX_COMPILER})
 set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 ENVIRONMENT "${TELETWIN_SANITIZE_ENV}")
 
 # the Slurm job array of `teletwin experiment --slurm` on a one-node cluster on localhost
