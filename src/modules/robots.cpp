@@ -61,6 +61,21 @@ std::unique_ptr<RobotEnd> MakeRealEnd(std::unique_ptr<RecordingDriver> driver, s
                                         keys.mirror, files, metrics, replaying);
 }
 
+// the keys every driver shares (robot.connect_timeout_s, the guard and the mirror), then the
+// driver started behind MakeRealEnd with the scenario's cycle, link timeout and replay; the
+// caller has read its own keys from p
+template <class Driver, class Config>
+std::unique_ptr<RobotEnd> StartRealDriver(YamlMap& p, Config dc, const char* arm, const RobotDriverContext& ctx) {
+  p.Number("connect_timeout_s", dc.connect_timeout_s, 0.01, 60);
+  RealEndKeys keys = ReadRealEndKeys(p);
+  p.Finish();
+  dc.cycle_s = ctx.scenario.robot_cycle_s;
+  dc.timeout_s = RealLinkTimeoutS(ctx.scenario);
+  std::shared_ptr<net::PacketLog> log = ReadReplay(ctx.scenario);
+  dc.replay = log.get();
+  return MakeRealEnd(std::make_unique<Driver>(ArmById(arm), dc, &ctx.events), log, keys, ctx);
+}
+
 std::unique_ptr<RobotEnd> MakeUrRtdeEnd(const RobotDriverContext& ctx) {
   const ScenarioConfig& c = ctx.scenario;
   if (c.robot != "ur5")
@@ -86,16 +101,9 @@ std::unique_ptr<RobotEnd> MakeUrRtdeEnd(const RobotDriverContext& ctx) {
     }
     ports->Finish();
   }
-  dc.cycle_s = c.robot_cycle_s;
   p.Number("frequency_hz", dc.frequency_hz, 0, 500);
   p.Bool("gripper", dc.gripper);
-  p.Number("connect_timeout_s", dc.connect_timeout_s, 0.01, 60);
-  RealEndKeys keys = ReadRealEndKeys(p);
-  p.Finish();
-  dc.timeout_s = RealLinkTimeoutS(c);
-  std::shared_ptr<net::PacketLog> log = ReadReplay(c);
-  dc.replay = log.get();
-  return MakeRealEnd(std::make_unique<ur::UrRtdeDriver>(ArmById("ur5"), dc, &ctx.events), log, keys, ctx);
+  return StartRealDriver<ur::UrRtdeDriver>(p, dc, "ur5", ctx);
 }
 
 // robot.address as an endpoint, the key's error naming the file and the value
@@ -118,14 +126,7 @@ std::unique_ptr<RobotEnd> MakeMelfaMxtEnd(const RobotDriverContext& ctx) {
   YamlMap p = RobotParams(c);
   mxt::MelfaMxtDriverConfig dc;
   dc.controller = AddressKey(p, "127.0.0.1", mxt::kDefaultPort);
-  p.Number("connect_timeout_s", dc.connect_timeout_s, 0.01, 60);
-  RealEndKeys keys = ReadRealEndKeys(p);
-  p.Finish();
-  dc.cycle_s = c.robot_cycle_s;
-  dc.timeout_s = RealLinkTimeoutS(c);
-  std::shared_ptr<net::PacketLog> log = ReadReplay(c);
-  dc.replay = log.get();
-  return MakeRealEnd(std::make_unique<mxt::MelfaMxtDriver>(ArmById("rv2a"), dc, &ctx.events), log, keys, ctx);
+  return StartRealDriver<mxt::MelfaMxtDriver>(p, dc, "rv2a", ctx);
 }
 
 // KUKA KR6 through RSI, teletwin as the sensor (robots/kr6/kuka_rsi_driver.h)
@@ -147,14 +148,7 @@ std::unique_ptr<RobotEnd> MakeKukaRsiEnd(const RobotDriverContext& ctx) {
   }
   // where the controller sends: robot.address, else the configuration's sensor address
   dc.listen = AddressKey(p, dc.rsi.ip_number + ":" + std::to_string(dc.rsi.port), dc.rsi.port);
-  p.Number("connect_timeout_s", dc.connect_timeout_s, 0.01, 60);
-  RealEndKeys keys = ReadRealEndKeys(p);
-  p.Finish();
-  dc.cycle_s = c.robot_cycle_s;
-  dc.timeout_s = RealLinkTimeoutS(c);
-  std::shared_ptr<net::PacketLog> log = ReadReplay(c);
-  dc.replay = log.get();
-  return MakeRealEnd(std::make_unique<rsi::KukaRsiDriver>(ArmById("kr6"), dc, &ctx.events), log, keys, ctx);
+  return StartRealDriver<rsi::KukaRsiDriver>(p, dc, "kr6", ctx);
 }
 
 
