@@ -18,10 +18,10 @@ operator:
   obstacles_drawn: false
 plugins:
   - type: vms
-    # section 2.2's update of the virtual robot from the measured theta (feedback: measured, the
-    # plugin's default) lets the twin's servo lag into every command and the task does not finish
-    # in the time limit (docs/SEED000.md D15); the cases keep the follow check with re-seeding
-    feedback: resync
+    # section 2.2: the virtual robot takes the measured theta every cycle (the controller's command
+    # value, as an MXT answer's JOINT data brings it; docs/SEED000.md D15)
+    feedback: measured
+    measured_from: command
     fixture: sphere
   - type: vms_task_monitor
     name: task

@@ -8,9 +8,12 @@ controller:
   mode: stream            # the robot takes the commander's stream each cycle (real-time external control)
 duration_s: 60
 link:
-  delay_s: 0.15      # remote site over the internet (one way; section 3.4, an assumption)
-  jitter_s: 0.03
-  loss: 0.02
+  # the remote site's network (one way): section 3.4's link answers "at each motion control
+  # cycle" and section 2.2's master updates "in the next control cycle", so the round trip fits
+  # in one 7.1 ms cycle (a LAN; the thesis gives no figures). Longer delays: docs/SEED000.md D15.
+  delay_s: 0.001
+  jitter_s: 0.0005
+  loss: 0
   timeout_s: 0.5     # the robot stops if the commander falls silent
 operator:
   model: vms_human
@@ -20,10 +23,10 @@ operator:
   obstacles_drawn: true
 plugins:
   - type: vms
-    # section 2.2's update of the virtual robot from the measured theta (feedback: measured, the
-    # plugin's default) lets the twin's servo lag into every command and the task does not finish
-    # in the time limit (docs/SEED000.md D15); the cases keep the follow check with re-seeding
-    feedback: resync
+    # section 2.2: the virtual robot takes the measured theta every cycle (the controller's command
+    # value, as an MXT answer's JOINT data brings it; docs/SEED000.md D15)
+    feedback: measured
+    measured_from: command
     fixture: sphere
   - type: vms_task_monitor
     name: task

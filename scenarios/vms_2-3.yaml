@@ -8,9 +8,12 @@ controller:
   mode: stream            # the robot takes the commander's stream each cycle (real-time external control)
 duration_s: 120
 link:
-  delay_s: 0.15      # remote site over the internet (one way; section 3.4, an assumption)
-  jitter_s: 0.03
-  loss: 0.02
+  # the remote site's network (one way): section 3.4's link answers "at each motion control
+  # cycle" and section 2.2's master updates "in the next control cycle", so the round trip fits
+  # in one 7.1 ms cycle (a LAN; the thesis gives no figures). Longer delays: docs/SEED000.md D15.
+  delay_s: 0.001
+  jitter_s: 0.0005
+  loss: 0
   timeout_s: 0.5     # the robot stops if the commander falls silent
 plugins:
   - type: vms_jog

@@ -13,6 +13,7 @@ JointState SizedState(int dof) {
   JointState s;
   s.q_rad = VecX::Zero(dof);
   s.qd_rad = VecX::Zero(dof);
+  s.q_target_rad = VecX::Zero(dof);
   return s;
 }
 

@@ -37,6 +37,11 @@ struct JointState {
   double stamp_s = 0;   // simulation (or controller) time the state was sampled at
   VecX q_rad;           // joint positions (n)
   VecX qd_rad;          // joint velocities (n)
+  // the controller's joint setpoint when sampled (n), what it commands its servos after its own
+  // interpolation and limits: UR's target_q, an MXT answer's JOINT data (type 2; the encoder's is
+  // type 8), RSI's ASPos; the twin's interpolator output. Empty when the robot end does not report
+  // it. q_rad is always the measured (encoder) position.
+  VecX q_target_rad;
   double gripper_m = 0; // finger position (m)
   bool valid = false;
   bool safety_stop = false;  // the robot end was stopped by a safety function when sampled

@@ -141,6 +141,7 @@ PortStatus TwinRobot::SendGripperTarget(double now_s, double opening_m) {
 
 PortStatus TwinRobot::Read(double now_s) {
   view_.ReadJoints(d_, state_.q_rad, state_.qd_rad);
+  state_.q_target_rad = limiter_.Position();  // what the servos are told (MXT JOINT, UR target_q)
   state_.gripper_m = view_.GripperPosition(d_);
   state_.stamp_s = d_->time;
   state_.valid = true;

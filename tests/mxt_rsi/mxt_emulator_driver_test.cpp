@@ -118,6 +118,8 @@ TEST(MxtEmulatorDriver, DriverMovesTheArmWithinItsLimitsAndRefusalsNeverLeave) {
   EXPECT_NE(st, PortStatus::kFault) << d.LastError();
   EXPECT_LT((s.Q() - target).cwiseAbs().maxCoeff(), 1e-5);
   EXPECT_LT((d.State().q_rad - target).cwiseAbs().maxCoeff(), 1e-5) << "the measured joints came back";
+  ASSERT_EQ(d.State().q_target_rad.size(), target.size());
+  EXPECT_LT((d.State().q_target_rad - target).cwiseAbs().maxCoeff(), 1e-5) << "the answer's JOINT data: the command value";
   EXPECT_EQ(s.Get(&MxtEmulator::Errors), 0) << s.Error();
   EXPECT_GT(d.Answers(), 110);
   // a loaded CI machine wakes late now and then; a fifth lost would be a broken exchange

@@ -132,6 +132,8 @@ TEST(RsiEmulatorDriver, DriverMovesTheArmThroughAxisCorrections) {
   EXPECT_LT((s.Q() - target).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_LT((d.State().q_rad - target).cwiseAbs().maxCoeff(), 1e-5);
   EXPECT_GT(d.Answers(), 190);
+  ASSERT_EQ(d.State().q_target_rad.size(), target.size());
+  EXPECT_LT((d.State().q_target_rad - target).cwiseAbs().maxCoeff(), 1e-5) << "ASPos, the setpoint";
   // a loaded CI machine wakes late now and then; a fifth late would be a broken exchange
   EXPECT_LT(s.Get(&RsiEmulator::Late), 50);
   // the end: the correction unchanged, then silence, and RSI stops on the controller

@@ -65,6 +65,37 @@ TEST_F(TwinRobotTest, MeasuredSpeedStaysNearLimitOnSeededMoves) {
   EXPECT_GT(robot.MaxSpeedRatio(), 0.9);  // and the moves did use the available speed
 }
 
+TEST_F(TwinRobotTest, StateCarriesTheSetpointBesideTheEncodersAcrossTheLink) {
+  // q_target is what the interpolator tells the servos (an MXT answer's JOINT data, UR's
+  // target_q), q what the joints did: during a move the encoders trail the setpoint, at rest they
+  // meet; across the link both arrive together, as sampled
+  TwinRobot robot(m_.get(), d_.get(), &events_);
+  LinkedRobotPort link(&robot, {0.02, 0, 0, 0}, 1, 0.004, &events_);
+  ProcessPlugin link_process(&link);
+  MultiRateLoop loop(m_.get(), d_.get(), &events_);
+  loop.Add(&link_process, Stage::kRobotEnd);
+  loop.Add(&robot, Stage::kRobotEnd);
+  ASSERT_EQ(link.Activate(0), PortStatus::kOk);
+  ASSERT_EQ(link.State().q_target_rad.size(), 2);
+  EXPECT_EQ(link.State().q_target_rad, robot.Interpolator().Position());
+  const Eigen::Vector2d goal(DegToRad(40), DegToRad(-30));
+  link.SendJoint(0, goal);
+  double lead_max = 0;
+  for (int t = 0; t < 3000; ++t) {
+    loop.Step();
+    JointState direct;
+    robot.Read(d_->time, direct);
+    ASSERT_EQ((direct.q_target_rad - robot.Interpolator().Position()).cwiseAbs().maxCoeff(), 0.0);
+    lead_max = std::max(lead_max, (direct.q_target_rad - direct.q_rad).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(lead_max, DegToRad(0.5));  // the servos lag a moving setpoint
+  JointState s;
+  ASSERT_EQ(link.Read(d_->time, s), PortStatus::kOk);
+  EXPECT_LT((s.q_target_rad - goal).cwiseAbs().maxCoeff(), 1e-9);  // at rest: the setpoint is the goal
+  EXPECT_LT((s.q_rad - goal).cwiseAbs().maxCoeff(), DegToRad(0.5));
+  std::printf("largest setpoint lead over the encoders during the move: %.2f deg\n", RadToDeg(lead_max));
+}
+
 TEST_F(TwinRobotTest, SilentCommanderStopsRobotWithinTimeout) {
   TwinRobotConfig c;
   c.command_timeout_s = 0.05;

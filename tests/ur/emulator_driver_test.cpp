@@ -198,6 +198,8 @@ TEST(UrRtdeDriver, ConfiguresStreamsServojAndTheRobotFollows) {
     EXPECT_EQ(d.Send(now, JointServo{target}), PortStatus::kOk);
   });
   EXPECT_NEAR(d.State().q_rad[0], q0[0] + 0.5, 1e-6) << "the served robot reached the streamed target";
+  ASSERT_EQ(d.State().q_target_rad.size(), 6);
+  EXPECT_NEAR(d.State().q_target_rad[0], q0[0] + 0.5, 1e-6) << "RTDE target_q";
   EXPECT_GT(d.RoundTripsS().size(), 100u);
   // a target outside the range, and one too fast, never leave the process
   size_t out_before = d.Recording().Records().size();

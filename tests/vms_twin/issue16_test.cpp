@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "devices/operator_recording.h"
 #include "scenario/trial.h"
 #include "seeds/seed000/pure/head_viewpoint.h"
 #include "seeds/seed000/reach_model.h"
@@ -21,12 +22,15 @@ namespace teletwin::test {
 namespace {
 using namespace teletwin::vms;
 
-// a robot whose measured theta is the command sent `delay` cycles before (0: the last command)
+// a robot whose measured theta is the command sent `delay` cycles before (0: the last command);
+// with target_delay >= 0 it also reports a command value (q_target) that many cycles old
 class EchoRobot : public RobotPort {
  public:
-  EchoRobot(const mjModel* m, const VecX& q, int delay) : view_(m), delay_(delay) {
+  EchoRobot(const mjModel* m, const VecX& q, int delay, int target_delay = -1)
+      : view_(m), delay_(delay), target_delay_(target_delay) {
     state_.q_rad = q;
     state_.qd_rad = VecX::Zero(q.size());
+    if (target_delay >= 0) state_.q_target_rad = q;
     state_.valid = true;
   }
   std::string Name() const override { return "echo"; }
@@ -41,6 +45,8 @@ class EchoRobot : public RobotPort {
     if (static_cast<int>(sent_.size()) > delay_) {
       state_.q_rad = sent_[sent_.size() - 1 - delay_];
     }
+    if (target_delay_ >= 0 && static_cast<int>(sent_.size()) > target_delay_)
+      state_.q_target_rad = sent_[sent_.size() - 1 - target_delay_];
     return PortStatus::kOk;
   }
   const JointState& State() const override { return state_; }
@@ -48,7 +54,7 @@ class EchoRobot : public RobotPort {
 
  private:
   RobotView view_;
-  int delay_;
+  int delay_, target_delay_;
   JointState state_;
   std::deque<VecX> sent_;
 };
@@ -92,17 +98,19 @@ struct SceneStart {
   }
 };
 
-FeedbackRun RunFeedback(VmsFeedback mode, int delay, int cycles) {
+FeedbackRun RunFeedback(VmsFeedback mode, int delay, int cycles, int target_delay = -1,
+                        VmsMeasuredFrom from = VmsMeasuredFrom::kCommand) {
   SceneStart start;
   const ModelPtr& model = start.model;
   DataPtr& d = start.d;
   const VecX& q0 = start.q0;
   VmsPluginConfig& c = start.c;
   c.feedback = mode;
+  c.measured_from = from;
   c.rotation_follows_view = false;
   VirtualRobotKinematics k(model.get());
   Puller hand(c.p_Tracker_hand_init_m[1] + (k.TcpWorld() - c.p_World_hand_init_m[1]) / c.hand_scale);
-  EchoRobot port(model.get(), q0, delay);
+  EchoRobot port(model.get(), q0, delay, target_delay);
   EventLog events;
   VmsPlugin plugin("vms", c, model.get(), &port, &hand, q0);
   TickContext ctx{model.get(), d.get(), 0, 0, c.period_s, &events};
@@ -169,6 +177,64 @@ TEST(Section22Feedback, EveryCommandIsTheMeasuredThetaPlusOneCycleOfMotion) {
   EXPECT_GT(moved[0], 0.1);
   EXPECT_LT(moved[1], 0.7 * moved[0]);
   EXPECT_LT(moved[2], 0.5 * moved[1]);
+}
+
+TEST(Section22Feedback, TheMeasuredFormTakesTheControllersCommandValueWhenTheRobotReportsIt) {
+  // encoders 6 cycles behind (the twin's servo lag), the command value one cycle behind (an MXT
+  // answer's JOINT data): measured_from command runs exactly as a robot echoing with delay 1,
+  // measured_from encoder exactly as one echoing with delay 6, and the command value moves the tip
+  // farther in the same time
+  const int n = Cycles(1.5);
+  const FeedbackRun cmd = RunFeedback(VmsFeedback::kMeasured, 6, n, 1, VmsMeasuredFrom::kCommand);
+  const FeedbackRun enc = RunFeedback(VmsFeedback::kMeasured, 6, n, 1, VmsMeasuredFrom::kEncoder);
+  const FeedbackRun one = RunFeedback(VmsFeedback::kMeasured, 1, n);
+  const FeedbackRun six = RunFeedback(VmsFeedback::kMeasured, 6, n);
+  ASSERT_EQ(cmd.theta_d.size(), one.theta_d.size());
+  for (size_t i = 0; i < cmd.theta_d.size(); ++i) {
+    ASSERT_EQ((cmd.theta_d[i] - one.theta_d[i]).cwiseAbs().maxCoeff(), 0.0) << i;
+    ASSERT_EQ((enc.theta_d[i] - six.theta_d[i]).cwiseAbs().maxCoeff(), 0.0) << i;
+  }
+  const Vec3 start = RunFeedback(VmsFeedback::kMeasured, 0, 1).tip_end;
+  const double d_cmd = (cmd.tip_end - start).norm(), d_enc = (enc.tip_end - start).norm();
+  EXPECT_GT(d_cmd, 1.5 * d_enc);
+  std::printf("tip moved in 1.5 s: %.3f m from the command value, %.3f m from the encoders\n", d_cmd, d_enc);
+}
+
+TEST(Section22Feedback, LinkDelaySlowsTheTaskThroughTheMeasuredForm) {
+  // the remote case 2-2 with longer one-way delays: each cycle's command is the measured theta
+  // plus one cycle of motion, so the tip advances about one cycle's motion per round trip; the
+  // operator waits while it sees the tip come (move and wait) and the task takes longer. Same
+  // subject and seed at every delay.
+  std::vector<double> times;
+  for (const char* delay : {"0.001", "0.02"}) {
+    Trial t(LoadScenario("scenarios/vms_2-2.yaml", {std::string("link.delay_s=") + delay, "link.jitter_s=0", "operator.subject=2"}));
+    const TrialResult r = t.Run();
+    ASSERT_TRUE(r.success) << delay << ": " << r.failure;
+    times.push_back(r.metrics.at("task.task_time_s"));
+  }
+  EXPECT_GT(times[1], 1.5 * times[0]);
+  std::printf("case 2-2, subject C: %.2f s at 1 ms one way, %.2f s at 20 ms\n", times[0], times[1]);
+}
+
+TEST(Section22Feedback, OverAnInternetDelayTheHandStaysWithinReachWhileTheTipCreeps) {
+  // 0.15 s each way: the tip creeps at a few cm/s behind the hand. The operator sees it come and
+  // waits instead of pushing the hand on, and the hand never leaves its reach (hand_reach_m of
+  // the rest position, plus the endpoint noise of the last submovement)
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "teletwin_issue16_reach";
+  std::filesystem::remove_all(dir);
+  Trial t(LoadScenario("scenarios/vms_2-2.yaml", {"link.delay_s=0.15", "link.jitter_s=0", "operator.subject=2", "duration_s=20"}));
+  const TrialResult r = t.Run();
+  WriteOutputs(t, r, dir.string());
+  const OperatorRecording rec = ReadOperatorCsv((dir / "operator.csv").string());
+  ASSERT_GT(rec.size(), 500u);
+  const Vec3 rest(0.2, 0, 0);  // VmsHumanTask's right-hand rest position, unchanged by the scenario
+  double far = 0;
+  for (const OperatorFrame& f : rec.frames) far = std::max(far, (f.Point(Tracked::kRightHand).translation() - rest).norm());
+  EXPECT_LT(far, 1.0 + 0.05);
+  EXPECT_GT(far, 0.3);  // it did reach out
+  std::printf("0.15 s each way, 20 s: hand at most %.3f m from rest, %g corrections, %g balls\n", far,
+              r.metrics.at("operator.corrections"), r.metrics.at("task.targets_reached"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Occlusion, AnalyticLinesOfSight) {
@@ -311,24 +377,28 @@ TEST(LearningRule, ReadFromTheSubjectsFileAndApplied) {
 }
 
 TEST(Occlusion, DrawnObstaclesCostViewAdjustmentsDuringTheTrialFromASideView) {
-  // from a side viewpoint (phi = 90 deg) the pillars hide the tip and balls 2 and 3: the operator
-  // moves the head (eq. 3.2) during the drag and moves carefully while they are partly hidden;
-  // with the obstacles not drawn (case 1-3) nothing is hidden
-  std::map<std::string, double> with, without;
-  for (const char* c : {"1-1", "1-3"}) {
-    Trial t(LoadScenario(std::string("scenarios/vms_") + c + ".yaml", {"plugins.0.view_phi_deg=90", "operator.subject=2"}));
+  // from a side viewpoint (phi = 90 deg) the pillars hide part of the tip and of balls 2 and 3.
+  // With the default threshold (a head move when more than half is hidden) the operator goes on
+  // carefully through seconds of partial hiding; a subject who moves the head when a tenth is
+  // hidden (hidden_threshold 0.9) adjusts the view (eq. 3.2) during the drag and pays for it in
+  // time. With the obstacles not drawn (case 1-3) nothing is hidden.
+  auto run = [](const char* c, const char* threshold) {
+    Trial t(LoadScenario(std::string("scenarios/vms_") + c + ".yaml",
+                         {"plugins.0.view_phi_deg=90", "operator.subject=2", std::string("operator.hidden_threshold=") + threshold}));
     const TrialResult r = t.Run();
-    ASSERT_TRUE(r.success) << c << ": " << r.failure;
-    (std::string(c) == "1-1" ? with : without) = r.metrics;
-  }
-  EXPECT_GE(with.at("operator.view_adjustments"), 1.0);
-  EXPECT_GT(with.at("operator.hidden_s"), 0.5);
+    EXPECT_TRUE(r.success) << c << ": " << r.failure;
+    return r.metrics;
+  };
+  const auto half = run("1-1", "0.5"), tenth = run("1-1", "0.9"), without = run("1-3", "0.9");
+  EXPECT_GT(half.at("operator.hidden_s"), 0.5);
+  EXPECT_GE(tenth.at("operator.view_adjustments"), 1.0);
   EXPECT_EQ(without.at("operator.view_adjustments"), 0.0);
   EXPECT_EQ(without.at("operator.hidden_s"), 0.0);
-  EXPECT_GT(with.at("task.task_time_s"), without.at("task.task_time_s"));
-  std::printf("side view, subject C: drawn %.2f s (%g adjustments, %.2f s partly hidden), not drawn %.2f s\n",
-              with.at("task.task_time_s"), with.at("operator.view_adjustments"), with.at("operator.hidden_s"),
-              without.at("task.task_time_s"));
+  EXPECT_GT(tenth.at("task.task_time_s"), without.at("task.task_time_s"));
+  std::printf("side view, subject C: drawn %.2f s (%.2f s partly hidden); with head moves at a tenth hidden %.2f s "
+              "(%g adjustments); not drawn %.2f s\n",
+              half.at("task.task_time_s"), half.at("operator.hidden_s"), tenth.at("task.task_time_s"),
+              tenth.at("operator.view_adjustments"), without.at("task.task_time_s"));
 }
 
 TEST(JogModes, TheTeachBoxSwingsJ1OverTheObstaclesWhenTheSubjectUsesJointJog) {

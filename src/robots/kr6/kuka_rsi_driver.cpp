@@ -18,6 +18,7 @@ KukaRsiDriver::KukaRsiDriver(const Arm& arm, KukaRsiDriverConfig config, EventLo
   const int n = info_.limits.Dof();
   state_.q_rad = VecX::Zero(n);
   state_.qd_rad = VecX::Zero(n);
+  state_.q_target_rad = VecX::Zero(n);
   q_start_ = VecX::Zero(n);
   in_.reserve(2048);
   out_.reserve(1024);
@@ -68,6 +69,9 @@ bool KukaRsiDriver::Take(double now_s, const std::string& bytes) {
   ++received_;
   controller_late_ = f->delay;
   state_.q_rad = q;
+  // ASPos: the axes' setpoint, the controller's command value
+  for (int k = 0; k < n; ++k) state_.q_target_rad[k] = f->aspos_deg[static_cast<size_t>(k)] / kDeg;
+  if (!state_.q_target_rad.allFinite()) state_.q_target_rad = q;
   state_.stamp_s = now_s;
   state_.valid = true;
   last_state_s_ = now_s;

@@ -18,6 +18,7 @@ MelfaMxtDriver::MelfaMxtDriver(const Arm& arm, MelfaMxtDriverConfig config, Even
   const int n = info_.limits.Dof();
   state_.q_rad = VecX::Zero(n);
   state_.qd_rad = VecX::Zero(n);
+  state_.q_target_rad = VecX::Zero(n);
   // the packet teletwin sends: 196 bytes, a joint command, the commanded joints back, and the
   // monitor slots FB_JOINT (the measured joints), FB_POSE and FB_PULSE
   out_.extended = true;
@@ -106,10 +107,13 @@ bool MelfaMxtDriver::TakeAnswer(double now_s, const std::string& bytes) {
     return false;
   }
   const int n = info_.limits.Dof();
+  // the encoder's joints (type 8, a monitor slot) are the measured q; the answer's JOINT data
+  // (type 2) is the controller's command value, q_target (and q when no encoder slot comes back)
   const MxtData* fb = nullptr;
+  const MxtData* command = a->recv_type == kJoint ? &a->dat : nullptr;
   for (const MonitorSlot& s : a->monitor)
     if (a->extended && s.type == kFbJoint) fb = &s.dat;
-  if (!fb && a->recv_type == kJoint) fb = &a->dat;
+  if (!fb) fb = command;
   if (!fb) {
     if (invalid_++ < 5 && events_) events_->Add(now_s, "link_invalid", Name(), "an answer without joint feedback");
     return false;
@@ -133,6 +137,10 @@ bool MelfaMxtDriver::TakeAnswer(double now_s, const std::string& bytes) {
   prev_ccount_ = a->ccount;
   have_prev_ccount_ = true;
   state_.q_rad = q;
+  if (command) {
+    for (int k = 0; k < n; ++k) state_.q_target_rad[k] = command->value[static_cast<size_t>(k)];
+    if (!state_.q_target_rad.allFinite()) state_.q_target_rad = q;
+  }
   state_.stamp_s = now_s;
   state_.valid = true;
   last_state_s_ = now_s;

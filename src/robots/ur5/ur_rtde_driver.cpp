@@ -17,7 +17,8 @@ namespace {
 
 const std::vector<std::string> kOutputs{"timestamp",    "actual_q",      "actual_qd",
                                         "robot_mode",   "safety_mode",   "runtime_state",
-                                        "output_int_register_24", "output_int_register_25"};
+                                        "output_int_register_24", "output_int_register_25",
+                                        "target_q"};
 std::vector<std::string> InputNames() {
   std::vector<std::string> v{"input_int_register_24", "input_int_register_25", "input_int_register_26"};
   for (int k = 0; k < 8; ++k) v.push_back("input_double_register_" + std::to_string(kRegValues + k));
@@ -140,6 +141,7 @@ UrRtdeDriver::UrRtdeDriver(const Arm& arm, UrRtdeDriverConfig config, EventLog* 
       gripper_("gripper", Record(), replay_.get()) {
   state_.q_rad = VecX::Zero(6);
   state_.qd_rad = VecX::Zero(6);
+  state_.q_target_rad = VecX::Zero(6);
 }
 
 UrRtdeDriver::~UrRtdeDriver() = default;
@@ -337,6 +339,7 @@ void UrRtdeDriver::TakeOutputs(double now_s, const RtdePacket& p) {
   for (int j = 0; j < 6; ++j) {
     state_.q_rad[j] = v[1].v[static_cast<size_t>(j)];
     state_.qd_rad[j] = v[2].v[static_cast<size_t>(j)];
+    state_.q_target_rad[j] = v[8].v[static_cast<size_t>(j)];
   }
   state_.stamp_s = now_s;
   state_.valid = true;

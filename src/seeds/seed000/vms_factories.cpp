@@ -67,6 +67,9 @@ std::unique_ptr<Plugin> MakeVms(const PluginSpec& spec, TrialContext& ctx) {
   std::string feedback = "measured";
   p.Choice("feedback", feedback, {"measured", "resync"});
   c.feedback = feedback == "measured" ? vms::VmsFeedback::kMeasured : vms::VmsFeedback::kResync;
+  std::string measured_from = c.measured_from == vms::VmsMeasuredFrom::kCommand ? "command" : "encoder";
+  p.Choice("measured_from", measured_from, {"command", "encoder"});
+  c.measured_from = measured_from == "command" ? vms::VmsMeasuredFrom::kCommand : vms::VmsMeasuredFrom::kEncoder;
   double tol_deg = RadToDeg(c.resync_tolerance_rad);
   p.Number("resync_tolerance_deg", tol_deg, 0.01, 180);
   c.resync_tolerance_rad = DegToRad(tol_deg);
@@ -91,6 +94,10 @@ std::unique_ptr<Plugin> MakeVms(const PluginSpec& spec, TrialContext& ctx) {
   const JointState& start = ctx.port.State();
   if (!start.valid)
     throw ConfigError(ctx.scenario.file + ": " + spec.key + ": the robot end reported no joint state at the start");
+  if (c.feedback == vms::VmsFeedback::kMeasured && c.measured_from == vms::VmsMeasuredFrom::kCommand &&
+      start.q_target_rad.size() != start.q_rad.size())
+    p.Fail("measured_from", "command: the robot end (robot.driver " + ctx.scenario.robot_driver +
+                                ") does not report its command value; use measured_from: encoder");
   const VecX q0 = start.q_rad;
   std::unique_ptr<vms::VmsPlugin> plugin;
   try {
@@ -173,6 +180,11 @@ std::unique_ptr<OperatorDevice> MakeVmsHuman(const OperatorContext& oc) {
   op.Number("hidden_threshold", task.hidden_threshold, 0, 1);
   op.Number("occlusion_slowdown", task.occlusion_slowdown, 0, 100);
   op.Number("head_range_m", task.head_range_m, 0, 1);
+  op.Number("settle_speed_m_s", task.settle_speed_m_s, 0, 10);
+  op.Number("max_wait_s", task.max_wait_s, 0, 600);
+  op.Number("motion_window_s", task.motion_window_s, 0.01, 2);
+  op.Number("progress_speed_m_s", task.progress_speed_m_s, 0, 10);
+  op.Number("hand_reach_m", task.hand_reach_m, 0.1, 10);
   Vec3Key(op, "tracker_rest_left_m", task.p_Tracker_rest_m[0], -10, 10);
   Vec3Key(op, "tracker_rest_right_m", task.p_Tracker_rest_m[1], -10, 10);
   const vms::HumanParams hp = ReadSubject(op, nullptr);

@@ -32,7 +32,11 @@ double VmsHumanOperator::FlexAt(double t) const {
 
 void VmsHumanOperator::StartSub(double t, const Vec3& goal_tracker, double virtual_distance_m, double width_m) {
   sub_.p0 = sub_.At(t);
-  sub_.p1 = goal_tracker;
+  // no farther than the arm reaches
+  const Vec3& rest = task_.p_Tracker_rest_m[kRight];
+  const Vec3 from_rest = goal_tracker - rest;
+  sub_.p1 = from_rest.norm() > task_.hand_reach_m ? Vec3(rest + from_rest * (task_.hand_reach_m / from_rest.norm()))
+                                                  : goal_tracker;
   sub_.t0_s = t;
   sub_.duration_s = careful_ * FittsTime(p_.fitts_a_s, p_.fitts_b_s_per_bit, virtual_distance_m, width_m);
   // the hand lands off the aim by signal-dependent noise (overshoot, undershoot, sideways)
@@ -187,7 +191,7 @@ void VmsHumanOperator::Decide(double t) {
       const double tol = is_target ? task_.target_tolerance_m : task_.via_tolerance_m;
       const Vec3 tip = Perceive(s.p_World_tcp_virtual_m);
       const Vec3 e = w - tip;
-      const bool moving = s.v_World_tcp_virtual_m_s.norm() > task_.settle_speed_m_s;
+      const bool moving = v_tip_seen_.norm() > task_.settle_speed_m_s;
       if (wait_started_s_ < 0) wait_started_s_ = t;
       const bool patience = t - wait_started_s_ < task_.max_wait_s;
       if (e.norm() < tol) {
@@ -208,15 +212,20 @@ void VmsHumanOperator::Decide(double t) {
         Decide(t);
         return;
       }
-      if (moving && patience && sub_.End() <= t && (is_target || e.norm() < 3 * tol)) {
-        next_decision_s_ = t + 0.1;  // let the virtual robot come to rest before correcting
-        return;
-      }
-      // hidden by a drawn obstacle: look past it first (the tip and the ball this leg goes to)
+      // hidden by a drawn obstacle: look past it first (the tip and the ball this leg goes to), also
+      // while waiting for the robot
       int goal_ball = -1;
       for (size_t k = path_i_; k < path_.size() && goal_ball < 0; ++k) goal_ball = path_target_[k];
       if (LookPastObstacles(t, goal_ball)) {
         wait_started_s_ = -1;
+        return;
+      }
+      // let the virtual robot come to rest before correcting, and never correct while it is still
+      // coming: with a delayed robot a person moves, then waits for the display to catch up
+      // (Ferrell 1965's move-and-wait; a correction on a lagging tip would overshoot)
+      const bool approaching = e.norm() > tol && v_tip_seen_.dot(e / e.norm()) > task_.progress_speed_m_s;
+      if (sub_.End() <= t && (approaching || (moving && patience && (is_target || e.norm() < 3 * tol)))) {
+        next_decision_s_ = t + 0.1;
         return;
       }
       // (corrective) submovement: move the real hand by the error seen, scaled by the gain
@@ -278,6 +287,18 @@ DeviceStatus VmsHumanOperator::Feedback(double now_s, const OperatorFeedback& fe
   if (!bound_ && !(bound_ = channels_.Bind(feedback))) return DeviceStatus::kUnsupported;
   channels_.Read(feedback, seen_);
   scene_ = &seen_;
+  // the tip's motion as seen: displacement over the last motion_window_s of displayed positions
+  tip_seen_[tip_head_] = {now_s, seen_.p_World_tcp_virtual_m};
+  tip_head_ = (tip_head_ + 1) % kTipSamples;
+  tip_count_ = std::min(tip_count_ + 1, kTipSamples);
+  v_tip_seen_.setZero();
+  for (size_t k = 1; k < tip_count_; ++k) {
+    const auto& old = tip_seen_[(tip_head_ + kTipSamples - 1 - k) % kTipSamples];
+    if (now_s - old.first >= task_.motion_window_s || k + 1 == tip_count_) {
+      if (now_s > old.first) v_tip_seen_ = (seen_.p_World_tcp_virtual_m - old.second) / (now_s - old.first);
+      break;
+    }
+  }
   return DeviceStatus::kOk;
 }
 

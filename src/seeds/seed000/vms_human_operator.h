@@ -29,7 +29,18 @@ struct VmsHumanTask {
   double clearance_m = 0.08;                // tip height kept above an obstacle's top
   double grasp_width_m = 0.04;              // Fitts width of the tip when reaching to grasp
   double settle_speed_m_s = 0.03;           // the operator waits for the tip to slow below this
-  double max_wait_s = 1.0;                  // ... but at most this long before correcting
+  double max_wait_s = 1.0;                  // ... but at most this long before correcting, unless it sees the tip come
+  // the tip's speed is seen from its displayed motion over this window (chosen: of the order of
+  // the 0.1-0.3 s over which vision integrates speed), not read from the plugin's velocity
+  double motion_window_s = 0.2;
+  // the tip is seen coming (the operator keeps waiting) above this speed toward its aim (chosen:
+  // 1 cm/s is 0.4 deg/s at the 1.6 m view distance, above the thresholds for seeing motion)
+  double progress_speed_m_s = 0.01;
+  // the hand reaches at most this far from its rest position: a standing person's upper arm and
+  // forearm (0.186 H + 0.146 H = 0.58 m at H = 1.75 m; Winter 2009, Biomechanics and Motor Control
+  // of Human Movement, table 4.1) plus a lean or half step (0.4 m, chosen); the positioning task
+  // needs up to 0.69 m
+  double hand_reach_m = 1.0;
   bool obstacles_drawn = false;             // the obstacles are drawn in the virtual scene and may hide things
   double hidden_threshold = 0.5;            // a view adjustment when less than this fraction of the tip or ball is seen
   double occlusion_slowdown = 1.0;          // partly hidden: reach time x (1 + this x hidden fraction), noise likewise
@@ -90,6 +101,11 @@ class VmsHumanOperator : public OperatorDevice {
   Tremor tremor_;
   const VmsSceneView* scene_ = nullptr;  // &seen_ once the display has shown something
   VmsSceneView seen_;
+  // the tip's displayed positions (a ring of the last feedback samples) and the speed seen from them
+  static constexpr size_t kTipSamples = 128;
+  std::array<std::pair<double, Vec3>, kTipSamples> tip_seen_{};
+  size_t tip_head_ = 0, tip_count_ = 0;
+  Vec3 v_tip_seen_ = Vec3::Zero();
   VmsSceneChannels channels_ = MakeVmsSceneChannels();
   bool bound_ = false;
   HumanPhase phase_ = HumanPhase::kStart;

@@ -103,6 +103,8 @@ PluginStatus VmsPlugin::Update(TickContext& ctx) {
       // hair beyond a limit the command never passed)
       const JointLimits& lim = config_.vms.limits;
       VecX& q = state_.theta_measured_rad;
+      if (config_.measured_from == VmsMeasuredFrom::kCommand && state_in_.q_target_rad.size() == q.size())
+        q = state_in_.q_target_rad;
       if (lim.Dof() == q.size()) q = q.cwiseMax(lim.lower_rad).cwiseMin(lim.upper_rad);
       master_.UpdateFromMeasured(q);
       kin_.SetJoints(q);

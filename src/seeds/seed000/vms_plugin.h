@@ -33,9 +33,13 @@ namespace teletwin::vms {
 
 // how the fed-back theta updates the virtual robot (section 2.2)
 enum class VmsFeedback { kMeasured, kResync };
+// which of the robot's fed-back joint values kMeasured takes: the controller's command value
+// (JointState::q_target_rad: an MXT answer's JOINT data, UR target_q) or its encoders (q_rad)
+enum class VmsMeasuredFrom { kCommand, kEncoder };
 
 struct VmsPluginConfig {
   VmsFeedback feedback = VmsFeedback::kMeasured;
+  VmsMeasuredFrom measured_from = VmsMeasuredFrom::kCommand;
   VmsConfig vms;                         // Table 4.1 and the fixture mode
   GestureConfig gesture;                 // D7
   double period_s = 0.0071;              // the robot cycle
