@@ -10,7 +10,8 @@ STUDY is one of
   jogswing    the same margin when the subjects swing J1 in joint jog over the obstacles
   scale       Table 4.1's factor to SI (0.005, 0.01, 0.02): case 1-2, subject C
   sideview    occlusion from a side viewpoint (view_phi_deg 90): 1-1, 1-3, 1-2, 1-4
-  feedback    section 2.2's measured feedback: 1-2 and 2-2 with feedback: measured
+  feedback    section 2.2's feedback forms: 1-2 and 2-2 with feedback: resync and with
+              measured_from: encoder, against the cases' measured form from the command value
 Prints one table row per variant: mean of the paired differences (or times) and its 95 % interval
 (Student's t). Runs one trial at a time.
 """
@@ -167,12 +168,14 @@ def main():
             m, lo, hi, n = ci(d)
             print(f"| {c} - {b} (side view) | {n} | {m:+.2f} | [{lo:+.2f}, {hi:+.2f}] |", flush=True)
     else:
-        for c in ("1-2", "2-2"):
-            for s in range(a.subjects):
-                for t in range(a.attempts):
-                    ok, x, m = run(c, seeds[(s, t)], vms_sets(s) + ["plugins.0.feedback=measured"], scratch)
-                    print(f"{c} subject {s} attempt {t}: {'ok %.2f s' % x if ok else 'not finished'}, balls "
-                          f"{m.get('task.targets_reached')}, sim {m.get('sim.time_s'):.1f} s", flush=True)
+        for form, extra in (("measured/command", []), ("resync", ["plugins.0.feedback=resync"]),
+                            ("measured/encoder", ["plugins.0.measured_from=encoder"])):
+            for c in ("1-2", "2-2"):
+                for s in range(a.subjects):
+                    for t in range(a.attempts):
+                        ok, x, m = run(c, seeds[(s, t)], vms_sets(s) + extra, scratch)
+                        print(f"{form} {c} subject {s} attempt {t}: {'ok %.2f s' % x if ok else 'not finished'}, balls "
+                              f"{m.get('task.targets_reached')}, sim {m.get('sim.time_s'):.1f} s", flush=True)
 
 
 if __name__ == "__main__":
