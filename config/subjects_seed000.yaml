@@ -26,6 +26,14 @@
 #                        the fingers hang 12 mm below the tcp, a novice cuts it finer)
 # All subjects had teach-box and keyboard experience (Table 4.2), so both profiles share the jog
 # parameters; only the VMS-related ones differ.
+# hands (not drawn): how the profile's subjects use their hands with the VMS (section 4.1).
+#   right          the right hand's grasp (gesture 0) on the tip only (what every case used so far)
+#   two_hand_hold  Fig. 4.5's two-handed operation: on the last leg to each ball the left hand goes
+#                  to the upper arm, holds it (gesture 1 on the left: joints 1 and 2 still) for the
+#                  homing-in corrections once the tip is over the ball, and lets go when the ball is
+#                  reached (docs/SEED000.md, "Two hands"). The thesis does not say which technique its
+#                  subjects used in the positioning task; right is kept so the tables stay as they were.
+#   A scenario's operator key `hands` overrides the profile (a sweep: --grid operator.hands=...).
 profiles:
   novice:
     reaction_time_s: [0.28, 0.03]
@@ -44,6 +52,7 @@ profiles:
     obstacle_margin_m: [0.05, 0.015]
     endpoint_sd_m: [0.002, 0.0005]
     endpoint_sd_per_speed_s: [0.022, 0.004]
+    hands: right
   experienced:
     reaction_time_s: [0.24, 0.02]
     fitts_a_s: [0.25, 0.04]
@@ -61,6 +70,7 @@ profiles:
     obstacle_margin_m: [0.07, 0.01]
     endpoint_sd_m: [0.002, 0.0005]
     endpoint_sd_per_speed_s: [0.018, 0.003]
+    hands: right
 # What a subject learns from a collision (the experiment repeats a case until --trials successes,
 # docs/SEED000.md D18): rule none (every attempt plans with the drawn margin) or margin_step (each
 # collision so far in this case adds margin_per_failure_m above the obstacles). Chosen, not from the

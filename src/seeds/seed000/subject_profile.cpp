@@ -5,6 +5,14 @@
 
 namespace teletwin::vms {
 
+const char* ToString(HandTechnique t) { return t == HandTechnique::kTwoHandHold ? "two_hand_hold" : "right"; }
+
+HandTechnique HandTechniqueFrom(const std::string& s) {
+  if (s == "right") return HandTechnique::kRight;
+  if (s == "two_hand_hold") return HandTechnique::kTwoHandHold;
+  throw std::invalid_argument("unknown hand technique '" + s + "' (right | two_hand_hold)");
+}
+
 const std::vector<std::string>& HumanParamNames() {
   static const std::vector<std::string> names = {
       "reaction_time_s",  "fitts_a_s",       "fitts_b_s_per_bit", "tremor_amplitude_m",   "tremor_frequency_hz",
@@ -45,6 +53,7 @@ HumanParams DrawSubject(const SubjectProfile& profile, Rng& rng) {
     HumanParam(p, name) = std::clamp(mean + sd * z, 0.2 * mean, 3.0 * mean);
   }
   for (const auto& [name, v] : profile.params) HumanParam(p, name);  // rejects unknown names
+  p.hands = profile.hands;
   p.correction_gain = std::min(p.correction_gain, 1.0);
   p.release_anticipation = std::min(p.release_anticipation, 1.0);
   return p;

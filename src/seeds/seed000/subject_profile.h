@@ -12,6 +12,15 @@
 
 namespace teletwin::vms {
 
+// how a subject uses its hands with the VMS (section 4.1): the right hand's grasp only, or the
+// two-handed operation of Fig. 4.5 (a left-hand hold on the upper arm while the right hand drags
+// the tip); docs/SEED000.md, "Two hands"
+enum class HandTechnique { kRight, kTwoHandHold };
+// "right" | "two_hand_hold"
+const char* ToString(HandTechnique t);
+// throws std::invalid_argument naming the value
+HandTechnique HandTechniqueFrom(const std::string& s);
+
 // one subject's parameters (SI)
 struct HumanParams {
   double reaction_time_s = 0.25;         // visual reaction before a new or corrective submovement
@@ -30,6 +39,7 @@ struct HumanParams {
   double obstacle_margin_m = 0.06;       // height the subject plans to keep the tip above an obstacle, m
   double endpoint_sd_m = 0.002;          // reach endpoint noise at zero speed (EndpointError's a), m
   double endpoint_sd_per_speed_s = 0.02; // its growth with the mean speed of the reach (b), s
+  HandTechnique hands = HandTechnique::kRight;  // the profile's technique (not drawn)
 };
 
 // mean and standard deviation of each parameter (name -> {mean, sd}); a draw is clipped to
@@ -37,11 +47,12 @@ struct HumanParams {
 struct SubjectProfile {
   std::string name;  // e.g. "novice"
   std::map<std::string, std::pair<double, double>> params;
+  HandTechnique hands = HandTechnique::kRight;  // every subject of the profile uses it
 };
 
 // the names of HumanParams' fields, in declaration order
 const std::vector<std::string>& HumanParamNames();
-// draws one subject from a profile; throws std::invalid_argument naming an unknown parameter
+// draws one subject from a profile (the technique is the profile's, no draw); throws std::invalid_argument naming an unknown parameter
 HumanParams DrawSubject(const SubjectProfile& profile, Rng& rng);
 // the subject's value of a parameter by name (throws on an unknown name)
 double& HumanParam(HumanParams& p, const std::string& name);

@@ -7,6 +7,7 @@
 #include "seeds/seed000/vms_human_operator.h"
 #include "seeds/seed000/jog_plugin.h"
 #include "seeds/seed000/task_monitor.h"
+#include "seeds/seed000/vms_arm_display.h"
 #include "seeds/seed000/vms_plugin.h"
 
 namespace teletwin {
@@ -94,7 +95,8 @@ std::unique_ptr<Plugin> MakeVms(const PluginSpec& spec, TrialContext& ctx) {
   const VecX q0 = start.q_rad;
   std::unique_ptr<vms::VmsPlugin> plugin;
   try {
-    plugin = std::make_unique<vms::VmsPlugin>(spec.name, c, ctx.m, &ctx.port, ctx.operator_device, q0);
+    // the plugin with the whole virtual arm on the display (vms_arm_view.h)
+    plugin = std::make_unique<vms::VmsArmDisplay>(spec.name, c, ctx.m, &ctx.port, ctx.operator_device, q0);
   } catch (const std::exception& e) {
     throw ConfigError(ctx.scenario.file + ": " + spec.key + ": " + e.what());
   }
@@ -175,9 +177,13 @@ std::unique_ptr<OperatorDevice> MakeVmsHuman(const OperatorContext& oc) {
   op.Number("head_range_m", task.head_range_m, 0, 1);
   Vec3Key(op, "tracker_rest_left_m", task.p_Tracker_rest_m[0], -10, 10);
   Vec3Key(op, "tracker_rest_right_m", task.p_Tracker_rest_m[1], -10, 10);
-  const vms::HumanParams hp = ReadSubject(op, nullptr);
+  vms::HumanParams hp = ReadSubject(op, nullptr);
   task.clearance_m = hp.obstacle_margin_m;  // the subject's own margin unless the scenario fixes one
   op.Number("clearance_m", task.clearance_m, 0, 1.0);
+  // the profile's technique unless the scenario fixes one (a sweep over it: --grid operator.hands=...)
+  std::string hands = vms::ToString(hp.hands);
+  op.Choice("hands", hands, {"right", "two_hand_hold"});
+  hp.hands = vms::HandTechniqueFrom(hands);
   op.Finish();
   const Seed000Params sp = LoadSeed000Config(UserPath(config_file));
   task.tracker_rate_hz = sp.tracker_rate_hz;
@@ -256,6 +262,10 @@ SubjectsFile LoadSubjects(const std::string& path) {
       if (ms.empty()) pm->Fail(param, "every profile gives [mean, sd] for " + param);
       prof.params[param] = {ms[0], ms[1]};
     }
+    // the technique of section 4.1 the profile's subjects use with the VMS (docs "Two hands")
+    std::string hands = vms::ToString(prof.hands);
+    pm->Choice("hands", hands, {"right", "two_hand_hold"});
+    prof.hands = vms::HandTechniqueFrom(hands);
     pm->Finish();
     out.profiles.push_back(prof);
   }

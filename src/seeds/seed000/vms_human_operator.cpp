@@ -2,21 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "seeds/seed000/pure/head_viewpoint.h"
 
 namespace teletwin::vms {
 namespace {
 constexpr int8_t kActionGrasp = 2;     // HandAction::kGrasp
+constexpr int8_t kActionHold = 4;      // HandAction::kHold
 constexpr int8_t kActionRejected = 5;  // HandAction::kRejected
-constexpr int kRight = 1;
+constexpr int kLeft = 0, kRight = 1;
+static_assert(static_cast<int8_t>(HandAction::kGrasp) == kActionGrasp && static_cast<int8_t>(HandAction::kHold) == kActionHold &&
+              static_cast<int8_t>(HandAction::kRejected) == kActionRejected);
 constexpr double kFlexOpen = 0.1, kFlexClosed = 0.9;  // well outside the 0.4 / 0.6 band (D7)
 }  // namespace
 
 VmsHumanOperator::VmsHumanOperator(VmsHumanTask task, HumanParams params, uint64_t seed)
     : task_(std::move(task)), p_(params), seed_(seed), rng_(seed, "vms_human"),
-      tremor_(params.tremor_amplitude_m, params.tremor_frequency_hz, rng_) {
+      tremor_(params.tremor_amplitude_m, params.tremor_frequency_hz, rng_), left_rng_(seed, "vms_human/left") {
   sub_.p0 = sub_.p1 = task_.p_Tracker_rest_m[kRight];
+  left_.p0 = left_.p1 = task_.p_Tracker_rest_m[kLeft];
+  if (p_.hands == HandTechnique::kTwoHandHold) {
+    if (task_.hold_link < 1 || task_.hold_link + 1 >= kArmViewLinks)
+      throw std::invalid_argument("vms_human: hold_link must be 1.." + std::to_string(kArmViewLinks - 2) + ", got " +
+                                  std::to_string(task_.hold_link));
+    left_phase_ = LeftPhase::kFree;
+    left_next_s_ = 0;
+  }
 }
 
 Vec3 VmsHumanOperator::Perceive(const Vec3& p) {
@@ -38,6 +51,138 @@ void VmsHumanOperator::StartSub(double t, const Vec3& goal_tracker, double virtu
   // the hand lands off the aim by signal-dependent noise (overshoot, undershoot, sideways)
   sub_.p1 += EndpointError(sub_.p1 - sub_.p0, sub_.duration_s, p_.endpoint_sd_m, p_.endpoint_sd_per_speed_s,
                            task_.endpoint_cross_ratio, rng_);
+}
+
+Vec3 VmsHumanOperator::PerceiveLeft(const Vec3& p) {
+  const double s = p_.perception_noise_m * careful_;
+  const double x = left_rng_.Normal(0, s), y = left_rng_.Normal(0, s), z = left_rng_.Normal(0, s);
+  return p + Vec3(x, y, z);
+}
+
+double VmsHumanOperator::LeftIndexAt(double t) const {
+  const double tau = p_.gesture_time_s > 0 ? (t - lindex_t0_) / p_.gesture_time_s : 1.0;
+  return lindex_from_ + (lindex_to_ - lindex_from_) * MinimumJerk(tau);
+}
+
+void VmsHumanOperator::SetLeftIndex(double t, double to) {
+  lindex_from_ = LeftIndexAt(t), lindex_to_ = to, lindex_t0_ = t;
+  cues_.push_back({t, kLeft, to == kFlexClosed ? 1 : -1});
+}
+
+void VmsHumanOperator::SetRightFingers(double t, double to) {
+  flex_from_ = FlexAt(t), flex_to_ = to, flex_t0_ = t;
+  cues_.push_back({t, kRight, to == kFlexClosed ? 0 : -1});
+}
+
+int VmsHumanOperator::FinalLegBall() const {
+  if (phase_ != HumanPhase::kDrag || path_i_ >= path_.size()) return -1;
+  return path_target_[path_i_];
+}
+
+bool VmsHumanOperator::TipInArmPlaneOf(int ball) {
+  // with joints 1 and 2 held the pull moves the tip in the arm's vertical plane (J3, J5) and
+  // across it only through the heavily damped forearm roll (J4): a person holds the upper arm once
+  // what is left to the ball lies in that plane, i.e. the tip is over the ball as seen
+  const Vec3 tip = PerceiveLeft(scene_->p_World_tcp_virtual_m);
+  const Vec3 e = task_.targets_m[static_cast<size_t>(ball)] - tip;
+  if (e.norm() < task_.target_tolerance_m) return false;  // there already
+  Vec3 radial = tip - arm_.p_World_link_m[1];               // link 1 turns about J1's axis through its origin
+  radial.z() = 0;
+  if (radial.norm() < 1e-6) return false;
+  const Vec3 across = Vec3::UnitZ().cross(radial.normalized());
+  return std::abs(e.dot(across)) < task_.hold_lateral_m;
+}
+
+void VmsHumanOperator::ReachLeftToArm(double t) {
+  // to the middle of the upper arm as the display shows it (between the frames of the hold link and
+  // the next), relative to the virtual left hand seen (a fixture may have shifted it, D10)
+  const VmsSceneView& s = *scene_;
+  const size_t k = static_cast<size_t>(task_.hold_link);
+  const Vec3 aim = PerceiveLeft(0.5 * (arm_.p_World_link_m[k] + arm_.p_World_link_m[k + 1]));
+  const Vec3 hand = s.p_World_hand_m[kLeft];
+  left_.p0 = left_.At(t);
+  left_.p1 = left_.p0 + s.R_World_View.transpose() * (aim - hand) / s.hand_scale;
+  left_.t0_s = t;
+  left_.duration_s = careful_ * FittsTime(p_.fitts_a_s, p_.fitts_b_s_per_bit, (aim - hand).norm(), task_.hold_reach_width_m);
+  left_.p1 += EndpointError(left_.p1 - left_.p0, left_.duration_s, p_.endpoint_sd_m, p_.endpoint_sd_per_speed_s,
+                            task_.endpoint_cross_ratio, left_rng_);
+  ++left_reaches_;
+  left_next_s_ = left_.End() + p_.reaction_time_s;
+}
+
+void VmsHumanOperator::DecideLeft(double t) {
+  const VmsSceneView& s = *scene_;
+  const double react = p_.reaction_time_s;
+  left_next_s_ = t + task_.hold_poll_s;
+  switch (left_phase_) {
+    case LeftPhase::kOff:
+      left_next_s_ = 1e300;
+      return;
+    case LeftPhase::kFree: {
+      // on the last leg to a ball: the left hand goes to the upper arm and holds it once the tip is
+      // over the ball
+      const int ball = FinalLegBall();
+      if (ball < 0 || s.action[kLeft] == kActionHold || s.action[kLeft] == kActionRejected) return;
+      if (left_.End() > t) {
+        left_next_s_ = left_.End() + react;
+        return;
+      }
+      // the line from the left hand must end on the upper arm (Fig. 3.8 (a)), else (again) to it
+      if (!s.in_selection[kLeft] || arm_.ref_link[kLeft] != task_.hold_link) {
+        ReachLeftToArm(t);
+        return;
+      }
+      // the hold is for the homing-in corrections (after the last leg's primary submovement), once
+      // what is left lies in the arm's plane; not again at a ball where a hold got stuck
+      if (ball != homing_ball_ || t < homing_from_s_ || ball == gave_up_ball_ || !TipInArmPlaneOf(ball)) return;
+      // gesture 1 on the left hand: hold (section 3.2)
+      SetLeftIndex(t, kFlexClosed);
+      left_phase_ = LeftPhase::kClose;
+      hold_ball_ = ball;
+      left_checks_ = 0;
+      left_next_s_ = t + p_.gesture_time_s + 0.06;
+      return;
+    }
+    case LeftPhase::kClose: {
+      if (s.action[kLeft] == kActionHold) {
+        if (arm_.ref_link[kLeft] == task_.hold_link) {
+          left_phase_ = LeftPhase::kHold;
+          ++holds_;
+          hold_started_s_ = t;
+          return;
+        }
+        ++hold_misses_;  // it pinned another link (the arm moved under the hand): let go, try again
+      } else if (s.action[kLeft] == kActionRejected || ++left_checks_ > 5) {
+        ++hold_misses_;
+      } else {
+        left_next_s_ = t + 0.05;
+        return;
+      }
+      SetLeftIndex(t, kFlexOpen);
+      left_phase_ = LeftPhase::kOpen;
+      left_next_s_ = t + p_.gesture_time_s + react;
+      return;
+    }
+    case LeftPhase::kHold: {
+      // stuck: the rubber band long and the tip still, so the held arm cannot go where the right
+      // hand is; a person lets go (and does not hold at this ball again)
+      const bool still = s.v_World_tcp_virtual_m_s.norm() < task_.settle_speed_m_s;
+      const bool stuck = still && s.action[kRight] == kActionGrasp &&
+                         (s.p_World_hand_m[kRight] - arm_.p_World_ref_m[kRight]).norm() > task_.hold_release_stretch_m;
+      if (stuck) ++hold_stuck_, gave_up_ball_ = hold_ball_;
+      // let go once the ball is reached (or the hold was lost, or the drag ended)
+      if (!stuck && s.action[kLeft] == kActionHold && phase_ == HumanPhase::kDrag && targets_done_ <= hold_ball_) return;
+      hold_s_ += t - hold_started_s_;
+      SetLeftIndex(t, kFlexOpen);
+      left_phase_ = LeftPhase::kOpen;
+      left_next_s_ = t + p_.gesture_time_s + react;
+      return;
+    }
+    case LeftPhase::kOpen:
+      left_phase_ = LeftPhase::kFree;
+      left_next_s_ = t;
+      return;
+  }
 }
 
 Vec3 VmsHumanOperator::EyeFor(const Vec3& d_head_m) const {
@@ -136,7 +281,7 @@ void VmsHumanOperator::Decide(double t) {
       if (s.in_selection[kRight] && (tip - hand).norm() < task_.grasp_width_m && sub_.End() <= t) {
         // close the fist: gesture 0 (section 3.2)
         phase_ = HumanPhase::kClose;
-        flex_from_ = FlexAt(t), flex_to_ = kFlexClosed, flex_t0_ = t;
+        SetRightFingers(t, kFlexClosed);
         close_checks_ = 0;
         next_decision_s_ = t + p_.gesture_time_s + 0.06;
         return;
@@ -161,7 +306,7 @@ void VmsHumanOperator::Decide(double t) {
       if (s.action[kRight] == kActionRejected || ++close_checks_ > 5) {
         // open, look again, reach again
         ++regrasps_;
-        flex_from_ = FlexAt(t), flex_to_ = kFlexOpen, flex_t0_ = t;
+        SetRightFingers(t, kFlexOpen);
         phase_ = HumanPhase::kReach;
         next_decision_s_ = t + p_.gesture_time_s + react;
         return;
@@ -173,7 +318,7 @@ void VmsHumanOperator::Decide(double t) {
       if (s.action[kRight] != kActionGrasp) {
         // lost the grasp (e.g. the master was re-synchronised): open and grasp again
         ++regrasps_;
-        flex_from_ = FlexAt(t), flex_to_ = kFlexOpen, flex_t0_ = t;
+        SetRightFingers(t, kFlexOpen);
         phase_ = HumanPhase::kReach;
         next_decision_s_ = t + p_.gesture_time_s + react;
         return;
@@ -226,6 +371,8 @@ void VmsHumanOperator::Decide(double t) {
       const Vec3 delta_tracker = s.R_World_View.transpose() * (gain * e) / s.hand_scale;
       const Vec3 here = sub_.At(t);
       StartSub(t, here + delta_tracker, gain * e.norm(), 2 * tol);
+      // the primary submovement to a ball: the homing-in corrections start after it (the left hand's cue)
+      if (first && is_target) homing_ball_ = path_target_[path_i_], homing_from_s_ = sub_.End();
       next_decision_s_ = sub_.End() + (is_target ? react : 0.5 * react);
       return;
     }
@@ -237,7 +384,17 @@ void VmsHumanOperator::Decide(double t) {
 
 DeviceStatus VmsHumanOperator::Read(double now_s, OperatorFrame& out) {
   if (!scene_ || !scene_->valid) return DeviceStatus::kNoData;
-  while (next_decision_s_ <= now_s) Decide(next_decision_s_);
+  // both hands' decisions in time order (the right hand's first at equal times); with the right
+  // hand alone the left never decides
+  for (;;) {
+    if (next_decision_s_ <= now_s && next_decision_s_ <= left_next_s_) {
+      Decide(next_decision_s_);
+    } else if (left_next_s_ <= now_s) {
+      DecideLeft(left_next_s_);
+    } else {
+      break;
+    }
+  }
   // trackers: the last sample taken at the FASTRAK rate that has arrived (latency)
   const double tt = std::floor((now_s - task_.tracker_latency_s) * task_.tracker_rate_hz) / task_.tracker_rate_hz;
   const double tg = std::floor(now_s * task_.glove_rate_hz) / task_.glove_rate_hz;
@@ -245,7 +402,7 @@ DeviceStatus VmsHumanOperator::Read(double now_s, OperatorFrame& out) {
   out.stamp_s = std::max(std::max(tt, 0.0), tg);
   const double ts = std::max(tt, 0.0);
   out.X_Tracker_point[static_cast<int>(Tracked::kRightHand)].translation() = HandAt(ts);
-  out.X_Tracker_point[static_cast<int>(Tracked::kLeftHand)].translation() = task_.p_Tracker_rest_m[0] + tremor_.At(ts + 0.37);
+  out.X_Tracker_point[static_cast<int>(Tracked::kLeftHand)].translation() = left_.At(ts) + tremor_.At(ts + 0.37);
   out.valid[static_cast<int>(Tracked::kRightHand)] = true;
   // the head tracker (eq. 3.2 moves the viewpoint with it)
   out.X_Tracker_point[static_cast<int>(Tracked::kHead)].translation() = task_.p_Tracker_head_rest_m + head_.At(ts);
@@ -261,7 +418,9 @@ DeviceStatus VmsHumanOperator::Read(double now_s, OperatorFrame& out) {
   for (int f = 0; f < 5; ++f) {
     const double v = std::clamp(flex + task_.glove_noise * g.Normal(), 0.0, 1.0);
     out.glove_right[f] = std::round(v / task_.glove_resolution) * task_.glove_resolution;
-    out.glove_left[f] = std::round(std::clamp(kFlexOpen + task_.glove_noise * g.Normal(), 0.0, 1.0) / task_.glove_resolution) *
+    // the left hand is open but for its index finger while it holds (gesture 1)
+    const double left = f == kIndex && left_phase_ != LeftPhase::kOff ? LeftIndexAt(tg) : kFlexOpen;
+    out.glove_left[f] = std::round(std::clamp(left + task_.glove_noise * g.Normal(), 0.0, 1.0) / task_.glove_resolution) *
                         task_.glove_resolution;
   }
   return DeviceStatus::kOk;
@@ -272,11 +431,23 @@ void VmsHumanOperator::ReportMetrics(std::map<std::string, double>& metrics) con
   metrics["operator.hidden_s"] = hidden_s_;
   metrics["operator.corrections"] = corrections_;
   metrics["operator.regrasps"] = regrasps_;
+  if (left_phase_ == LeftPhase::kOff) return;  // the right hand alone reports what it always did
+  metrics["operator.holds"] = holds_;
+  metrics["operator.hold_misses"] = hold_misses_;
+  metrics["operator.holds_stuck"] = hold_stuck_;
+  metrics["operator.left_reaches"] = left_reaches_;
+  metrics["operator.hold_s"] = hold_s_ + (left_phase_ == LeftPhase::kHold ? last_read_s_ - hold_started_s_ : 0.0);
 }
 
 DeviceStatus VmsHumanOperator::Feedback(double now_s, const OperatorFeedback& feedback) {
   if (!bound_ && !(bound_ = channels_.Bind(feedback))) return DeviceStatus::kUnsupported;
   channels_.Read(feedback, seen_);
+  if (left_phase_ != LeftPhase::kOff) {
+    // the left hand needs the arm on the display (VmsArmDisplay publishes it)
+    if (!arm_bound_ && !(arm_bound_ = arm_channels_.Bind(feedback)))
+      throw std::logic_error("vms_human: hands two_hand_hold needs the virtual arm on the display (feedback channels vms.link*)");
+    arm_channels_.Read(feedback, arm_);
+  }
   scene_ = &seen_;
   return DeviceStatus::kOk;
 }

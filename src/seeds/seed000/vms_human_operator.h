@@ -7,6 +7,11 @@
 // noise, correction gain). Hands carry physiological tremor; the trackers are sampled at the
 // FASTRAK rate (Table 3.1, three receivers) with its latency (Table 3.2), the gloves at 60 Hz
 // with 8-bit resolution (Table 3.3).
+// With the two-handed technique of section 4.1 (HumanParams::hands two_hand_hold, Fig. 4.5) the
+// left hand, on the last leg to each ball, goes to the upper arm it sees on the display (VmsArmView),
+// holds it with gesture 1 (index closed) once the tip is over the ball, so that the right hand's
+// pull moves only the forearm and the wrist (joints 1..2 still, docs D3), and lets go when the ball
+// is reached (docs "Two hands").
 
 #include <array>
 #include <map>
@@ -16,6 +21,7 @@
 #include "devices/operator_device.h"
 #include "seeds/seed000/reach_model.h"
 #include "seeds/seed000/subject_profile.h"
+#include "seeds/seed000/vms_arm_view.h"
 #include "seeds/seed000/vms_scene_view.h"
 
 namespace teletwin::vms {
@@ -45,6 +51,19 @@ struct VmsHumanTask {
   double glove_noise = 0.01;                // sensor noise, rms, scaled units
   std::array<Vec3, 2> p_Tracker_rest_m{Vec3(-0.2, 0, 0), Vec3(0.2, 0, 0)};  // hands at rest [left, right]
   Vec3 p_Tracker_head_rest_m = Vec3(0, -0.3, 0.45);  // head at rest (tracker frame), the eq. 3.2 reference
+  // the two-handed technique (section 4.1, Fig. 4.5; used when HumanParams::hands is two_hand_hold)
+  int hold_link = 2;                        // the link the left hand holds: link 2, the upper arm (Fig. 4.5)
+  double hold_lateral_m = 0.02;             // hold once the tip is this close to the ball across the arm's plane (the ball's radius)
+  double hold_reach_width_m = 0.09;         // Fitts width of the upper arm as a reach target: its diameter (the RV-2A model's 45 mm capsule)
+  double hold_poll_s = 0.1;                 // the left hand's decisions while it waits (as the right hand's waits)
+  double hold_release_stretch_m = 0.05;     // let go when the rubber band is this long and the tip still (1.5 N at k = 30 N/m)
+};
+
+// the moment the operator starts forming a gesture with a hand's fingers
+struct GestureCue {
+  double t_s = 0;    // the fingers start to move (they take HumanParams::gesture_time_s)
+  int hand = 1;      // 0 left, 1 right
+  int gesture = -1;  // 0 (fist), 1 (index only), -1 (open hand: no gesture)
 };
 
 // where the operator is in the task
@@ -66,6 +85,16 @@ class VmsHumanOperator : public OperatorDevice {
   int Corrections() const { return corrections_; }
   int Regrasps() const { return regrasps_; }
   int ViewAdjustments() const { return view_adjustments_; }
+  // the left hand (two_hand_hold): holds taken on the hold link, holds let go because they took
+  // another link or none, holds let go because the held arm could not bring the tip to the hand,
+  // reaches to the upper arm, total time held (s)
+  int Holds() const { return holds_; }
+  int HoldMisses() const { return hold_misses_; }
+  int HoldsStuck() const { return hold_stuck_; }
+  // every gesture the operator began, in time order (what the recogniser should then report)
+  const std::vector<GestureCue>& GestureCues() const { return cues_; }
+  int LeftReaches() const { return left_reaches_; }
+  double HoldTimeS() const { return hold_s_; }
   void ReportMetrics(std::map<std::string, double>& metrics) const override;
   // the eye (world, m) for a head displacement from the reference (tracker frame, m), by eq. 3.2
   Vec3 EyeFor(const Vec3& d_head_m) const;
@@ -82,6 +111,16 @@ class VmsHumanOperator : public OperatorDevice {
   void PlanPath();
   Vec3 HandAt(double t) const { return sub_.At(t) + tremor_.At(t); }
   double FlexAt(double t) const;
+  // the left hand's decisions (two_hand_hold only)
+  enum class LeftPhase : int { kOff, kFree, kClose, kHold, kOpen };
+  void DecideLeft(double t);
+  Vec3 PerceiveLeft(const Vec3& p);
+  int FinalLegBall() const;               // the ball the current leg ends on when it is the last leg to it, else -1
+  bool TipInArmPlaneOf(int ball);          // what is left to the ball lies in the arm's vertical plane
+  void ReachLeftToArm(double t);
+  void SetLeftIndex(double t, double to);  // the left index closes or opens (gesture 1 or none)
+  void SetRightFingers(double t, double to);  // the right hand's fingers close or open (gesture 0 or none)
+  double LeftIndexAt(double t) const;
 
   VmsHumanTask task_;
   HumanParams p_;
@@ -106,6 +145,22 @@ class VmsHumanOperator : public OperatorDevice {
   double hidden_s_ = 0, last_read_s_ = 0;  // time with the tip or ball partly hidden
   int close_checks_ = 0;
   bool started_ = false;
+  // the left hand (two_hand_hold); kOff: it rests, as with the right hand alone
+  LeftPhase left_phase_ = LeftPhase::kOff;
+  Rng left_rng_;                        // its own stream: the right hand's draws do not depend on it
+  Submovement left_;                    // left hand, tracker frame
+  double left_next_s_ = 1e300;
+  double lindex_from_ = 0.1, lindex_to_ = 0.1, lindex_t0_ = 0;
+  int hold_ball_ = -1, left_checks_ = 0;
+  int homing_ball_ = -1;                // the ball whose first (primary) submovement of the last leg ...
+  double homing_from_s_ = 1e300;        // ... ends then: the homing-in corrections follow
+  int gave_up_ball_ = -1;               // the ball at which a hold got stuck: no more holds for it
+  int holds_ = 0, hold_misses_ = 0, hold_stuck_ = 0, left_reaches_ = 0;
+  double hold_started_s_ = 0, hold_s_ = 0;
+  VmsArmView arm_;
+  VmsArmChannels arm_channels_ = MakeVmsArmChannels();
+  bool arm_bound_ = false;
+  std::vector<GestureCue> cues_;
 };
 
 }  // namespace teletwin::vms
