@@ -127,8 +127,11 @@ void VmsHumanOperator::DecideLeft(double t) {
         left_next_s_ = left_.End() + react;
         return;
       }
-      // the line from the left hand must end on the upper arm (Fig. 3.8 (a)), else (again) to it
-      if (!s.in_selection[kLeft] || arm_.ref_link[kLeft] != task_.hold_link) {
+      // the hand on the upper arm: the line from it (Fig. 3.8 (a)) ends on that link, within the
+      // reach's target radius; else (again) to it
+      const bool on_link = s.in_selection[kLeft] && arm_.ref_link[kLeft] == task_.hold_link &&
+                           (s.p_World_hand_m[kLeft] - arm_.p_World_ref_m[kLeft]).norm() <= 0.5 * task_.hold_reach_width_m;
+      if (!on_link) {
         ReachLeftToArm(t);
         return;
       }
@@ -371,8 +374,9 @@ void VmsHumanOperator::Decide(double t) {
       const Vec3 delta_tracker = s.R_World_View.transpose() * (gain * e) / s.hand_scale;
       const Vec3 here = sub_.At(t);
       StartSub(t, here + delta_tracker, gain * e.norm(), 2 * tol);
-      // the primary submovement to a ball: the homing-in corrections start after it (the left hand's cue)
-      if (first && is_target) homing_ball_ = path_target_[path_i_], homing_from_s_ = sub_.End();
+      // the first submovement to a ball (its primary one, also when it starts as the via point
+      // before is passed): the homing-in corrections start after it (the left hand's cue)
+      if (is_target && homing_ball_ != path_target_[path_i_]) homing_ball_ = path_target_[path_i_], homing_from_s_ = sub_.End();
       next_decision_s_ = sub_.End() + (is_target ? react : 0.5 * react);
       return;
     }
