@@ -18,11 +18,13 @@
 namespace teletwin::vms {
 
 // link frames shown: the base and up to six links (the RV-2A)
-inline constexpr int kArmViewLinks = 7;
+inline constexpr int kArmViewLinks = 7;  // the initialiser of VmsArmView::p_World_link_m lists 7
 
+// (Eigen's vectors are not zeroed by value-initialisation: every entry is set explicitly)
 struct VmsArmView {
-  std::array<Vec3, kArmViewLinks> p_World_link_m{};  // origin of link i's frame (0 = base), at theta_d
-  std::array<Vec3, 2> p_World_ref_m{};              // [left, right]: the reference, grasp, rod base or hold point
+  std::array<Vec3, kArmViewLinks> p_World_link_m{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+                                                 Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // origin of link i's frame (0 = base), at theta_d
+  std::array<Vec3, 2> p_World_ref_m{Vec3::Zero(), Vec3::Zero()};  // [left, right]: the reference, grasp, rod base or hold point
   std::array<int, 2> ref_link{-1, -1};               // [left, right]: the link that point lies on, -1 none
 };
 
