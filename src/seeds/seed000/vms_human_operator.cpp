@@ -32,45 +32,30 @@ VmsHumanOperator::VmsHumanOperator(VmsHumanTask task, HumanParams params, uint64
   }
 }
 
-Vec3 VmsHumanOperator::Perceive(const Vec3& p) {
+Vec3 VmsHumanOperator::Perceive(const Vec3& p, Rng& rng) const {
   const double s = p_.perception_noise_m * careful_;
-  const double x = rng_.Normal(0, s), y = rng_.Normal(0, s), z = rng_.Normal(0, s);
+  const double x = rng.Normal(0, s), y = rng.Normal(0, s), z = rng.Normal(0, s);
   return p + Vec3(x, y, z);
 }
 
-double VmsHumanOperator::FlexAt(double t) const {
-  const double tau = p_.gesture_time_s > 0 ? (t - flex_t0_) / p_.gesture_time_s : 1.0;
-  return flex_from_ + (flex_to_ - flex_from_) * MinimumJerk(tau);
-}
-
-void VmsHumanOperator::StartSub(double t, const Vec3& goal_tracker, double virtual_distance_m, double width_m) {
-  sub_.p0 = sub_.At(t);
-  sub_.p1 = goal_tracker;
-  sub_.t0_s = t;
-  sub_.duration_s = careful_ * FittsTime(p_.fitts_a_s, p_.fitts_b_s_per_bit, virtual_distance_m, width_m);
+void VmsHumanOperator::StartSub(Submovement& sub, Rng& rng, double t, const Vec3& goal_tracker, double virtual_distance_m,
+                                double width_m) const {
+  sub.p0 = sub.At(t);
+  sub.p1 = goal_tracker;
+  sub.t0_s = t;
+  sub.duration_s = careful_ * FittsTime(p_.fitts_a_s, p_.fitts_b_s_per_bit, virtual_distance_m, width_m);
   // the hand lands off the aim by signal-dependent noise (overshoot, undershoot, sideways)
-  sub_.p1 += EndpointError(sub_.p1 - sub_.p0, sub_.duration_s, p_.endpoint_sd_m, p_.endpoint_sd_per_speed_s,
-                           task_.endpoint_cross_ratio, rng_);
-}
-
-Vec3 VmsHumanOperator::PerceiveLeft(const Vec3& p) {
-  const double s = p_.perception_noise_m * careful_;
-  const double x = left_rng_.Normal(0, s), y = left_rng_.Normal(0, s), z = left_rng_.Normal(0, s);
-  return p + Vec3(x, y, z);
-}
-
-double VmsHumanOperator::LeftIndexAt(double t) const {
-  const double tau = p_.gesture_time_s > 0 ? (t - lindex_t0_) / p_.gesture_time_s : 1.0;
-  return lindex_from_ + (lindex_to_ - lindex_from_) * MinimumJerk(tau);
+  sub.p1 += EndpointError(sub.p1 - sub.p0, sub.duration_s, p_.endpoint_sd_m, p_.endpoint_sd_per_speed_s,
+                          task_.endpoint_cross_ratio, rng);
 }
 
 void VmsHumanOperator::SetLeftIndex(double t, double to) {
-  lindex_from_ = LeftIndexAt(t), lindex_to_ = to, lindex_t0_ = t;
+  left_index_.Start(t, to, p_.gesture_time_s);
   cues_.push_back({t, kLeft, to == kFlexClosed ? 1 : -1});
 }
 
 void VmsHumanOperator::SetRightFingers(double t, double to) {
-  flex_from_ = FlexAt(t), flex_to_ = to, flex_t0_ = t;
+  fingers_.Start(t, to, p_.gesture_time_s);
   cues_.push_back({t, kRight, to == kFlexClosed ? 0 : -1});
 }
 
@@ -100,12 +85,8 @@ void VmsHumanOperator::ReachLeftToArm(double t) {
   const size_t k = static_cast<size_t>(task_.hold_link);
   const Vec3 aim = PerceiveLeft(0.5 * (arm_.p_World_link_m[k] + arm_.p_World_link_m[k + 1]));
   const Vec3 hand = s.p_World_hand_m[kLeft];
-  left_.p0 = left_.At(t);
-  left_.p1 = left_.p0 + s.R_World_View.transpose() * (aim - hand) / s.hand_scale;
-  left_.t0_s = t;
-  left_.duration_s = careful_ * FittsTime(p_.fitts_a_s, p_.fitts_b_s_per_bit, (aim - hand).norm(), task_.hold_reach_width_m);
-  left_.p1 += EndpointError(left_.p1 - left_.p0, left_.duration_s, p_.endpoint_sd_m, p_.endpoint_sd_per_speed_s,
-                            task_.endpoint_cross_ratio, left_rng_);
+  const Vec3 goal = left_.At(t) + s.R_World_View.transpose() * (aim - hand) / s.hand_scale;
+  StartSub(left_, left_rng_, t, goal, (aim - hand).norm(), task_.hold_reach_width_m);
   ++left_reaches_;
   left_next_s_ = left_.End() + p_.reaction_time_s;
 }

@@ -66,6 +66,17 @@ struct GestureCue {
   int gesture = -1;  // 0 (fist), 1 (index only), -1 (open hand: no gesture)
 };
 
+// a finger's flexion (0 open .. 1 closed) moving from `from` to `to` by minimum jerk from t0 over
+// the gesture time
+struct FingerMotion {
+  double from = 0.1, to = 0.1, t0_s = 0;
+  double At(double t_s, double gesture_time_s) const {
+    const double tau = gesture_time_s > 0 ? (t_s - t0_s) / gesture_time_s : 1.0;
+    return from + (to - from) * MinimumJerk(tau);
+  }
+  void Start(double t_s, double to_flex, double gesture_time_s) { from = At(t_s, gesture_time_s), to = to_flex, t0_s = t_s; }
+};
+
 // where the operator is in the task
 enum class HumanPhase : int { kStart, kReach, kClose, kDrag, kDone };
 
@@ -102,25 +113,32 @@ class VmsHumanOperator : public OperatorDevice {
   double Visibility(const Vec3& eye_m, int target) const;
 
  private:
-  Vec3 Perceive(const Vec3& p);
+  // a position read off the display, with the subject's perception noise (more while careful)
+  Vec3 Perceive(const Vec3& p, Rng& rng) const;
+  Vec3 Perceive(const Vec3& p) { return Perceive(p, rng_); }
   // section 4.2.2: when the tip or the ball is mostly hidden, a head movement to the best view
   // (returns true: the hand waits for it); partly hidden: careful_ > 1
   bool LookPastObstacles(double t, int target);
   void Decide(double t);
-  void StartSub(double t, const Vec3& goal_tracker, double virtual_distance_m, double width_m);
+  // a Fitts-timed minimum-jerk reach of a hand (tracker frame) from where it is now, landing off the
+  // aim by the endpoint noise
+  void StartSub(Submovement& sub, Rng& rng, double t, const Vec3& goal_tracker, double virtual_distance_m, double width_m) const;
+  void StartSub(double t, const Vec3& goal_tracker, double virtual_distance_m, double width_m) {
+    StartSub(sub_, rng_, t, goal_tracker, virtual_distance_m, width_m);
+  }
   void PlanPath();
   Vec3 HandAt(double t) const { return sub_.At(t) + tremor_.At(t); }
-  double FlexAt(double t) const;
+  double FlexAt(double t) const { return fingers_.At(t, p_.gesture_time_s); }
   // the left hand's decisions (two_hand_hold only)
   enum class LeftPhase : int { kOff, kFree, kClose, kHold, kOpen };
   void DecideLeft(double t);
-  Vec3 PerceiveLeft(const Vec3& p);
+  Vec3 PerceiveLeft(const Vec3& p) { return Perceive(p, left_rng_); }
   int FinalLegBall() const;               // the ball the current leg ends on when it is the last leg to it, else -1
   bool TipInArmPlaneOf(int ball);          // what is left to the ball lies in the arm's vertical plane
   void ReachLeftToArm(double t);
   void SetLeftIndex(double t, double to);  // the left index closes or opens (gesture 1 or none)
   void SetRightFingers(double t, double to);  // the right hand's fingers close or open (gesture 0 or none)
-  double LeftIndexAt(double t) const;
+  double LeftIndexAt(double t) const { return left_index_.At(t, p_.gesture_time_s); }
 
   VmsHumanTask task_;
   HumanParams p_;
@@ -136,7 +154,7 @@ class VmsHumanOperator : public OperatorDevice {
   Submovement head_;                    // head displacement from the rest position, tracker frame
   double careful_ = 1.0;                // >= 1: slower, more careful motion while partly hidden
   double next_decision_s_ = 0;
-  double flex_from_ = 0.1, flex_to_ = 0.1, flex_t0_ = 0;
+  FingerMotion fingers_;               // the right hand's five fingers (together)
   double wait_started_s_ = -1;
   std::vector<Vec3> path_;              // remaining waypoints of the tip
   std::vector<int> path_target_;        // target index of each waypoint, -1 for a via point
@@ -150,7 +168,7 @@ class VmsHumanOperator : public OperatorDevice {
   Rng left_rng_;                        // its own stream: the right hand's draws do not depend on it
   Submovement left_;                    // left hand, tracker frame
   double left_next_s_ = 1e300;
-  double lindex_from_ = 0.1, lindex_to_ = 0.1, lindex_t0_ = 0;
+  FingerMotion left_index_;            // the left index (the other fingers stay open)
   int hold_ball_ = -1, left_checks_ = 0;
   int homing_ball_ = -1;                // the ball whose first (primary) submovement of the last leg ...
   double homing_from_s_ = 1e300;        // ... ends then: the homing-in corrections follow
