@@ -9,8 +9,9 @@
 
 namespace teletwin::vms {
 
-// The VMS plugin with the arm on the display: publishes VmsArmView beside VmsSceneView (the scene
-// type `vms` builds this one). Everything else is VmsPlugin's.
+// VmsPlugin plus VmsArmView on the feedback channel; everything else is VmsPlugin's. (A subclass
+// only so that vms_plugin.* could stay untouched while it was changed elsewhere; the two overrides
+// belong in VmsPlugin::DeclareFeedback / PublishFeedback.)
 class VmsArmDisplay : public VmsPlugin {
  public:
   // as VmsPlugin; throws std::invalid_argument when the arm has more links than the view shows
