@@ -14,7 +14,7 @@
 #include "scenario/trial.h"
 #include "seeds/seed000/reach_model.h"
 #include "seeds/seed000/task_monitor.h"
-#include "seeds/seed000/vms_arm_display.h"
+#include "seeds/seed000/vms_plugin.h"
 #include "seeds/seed000/vms_factories.h"
 #include "seeds/seed000/vms_human_operator.h"
 #include "twin/multi_rate_loop.h"
@@ -67,7 +67,7 @@ class CycleRecorder : public Plugin {
 };
 
 // case 1-2 (near site, no fixture, obstacles drawn) with the scenarios' settings, the plugin the
-// scenario type `vms` builds (VmsArmDisplay) and the subject using `hands`
+// scenario type `vms` builds (VmsPlugin) and the subject using `hands`
 HandsRun RunCase(int subject, uint64_t seed, HandTechnique hands, FixtureMode fixture = FixtureMode::kOff) {
   ModelPtr model = LoadModel(kPositioningScene);
   mjModel* m = model.get();
@@ -101,7 +101,7 @@ HandsRun RunCase(int subject, uint64_t seed, HandTechnique hands, FixtureMode fi
   VecX q0, qd0;
   view.ReadJoints(d, q0, qd0);
   link.Activate(0);
-  VmsArmDisplay vms_plugin("vms", c, m, &link, &human, q0);
+  VmsPlugin vms_plugin("vms", c, m, &link, &human, q0);
   OperatorFeedback feedback;
   vms_plugin.DeclareFeedback(feedback);
   FeedbackDelivery delivery({&vms_plugin}, &feedback, &human, kCycle);

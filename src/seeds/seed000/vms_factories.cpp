@@ -7,7 +7,6 @@
 #include "seeds/seed000/vms_human_operator.h"
 #include "seeds/seed000/jog_plugin.h"
 #include "seeds/seed000/task_monitor.h"
-#include "seeds/seed000/vms_arm_display.h"
 #include "seeds/seed000/vms_plugin.h"
 
 namespace teletwin {
@@ -102,8 +101,7 @@ std::unique_ptr<Plugin> MakeVms(const PluginSpec& spec, TrialContext& ctx) {
   const VecX q0 = start.q_rad;
   std::unique_ptr<vms::VmsPlugin> plugin;
   try {
-    // the plugin with the whole virtual arm on the display (vms_arm_view.h)
-    plugin = std::make_unique<vms::VmsArmDisplay>(spec.name, c, ctx.m, &ctx.port, ctx.operator_device, q0);
+    plugin = std::make_unique<vms::VmsPlugin>(spec.name, c, ctx.m, &ctx.port, ctx.operator_device, q0);
   } catch (const std::exception& e) {
     throw ConfigError(ctx.scenario.file + ": " + spec.key + ": " + e.what());
   }

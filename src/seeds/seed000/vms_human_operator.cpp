@@ -437,7 +437,7 @@ DeviceStatus VmsHumanOperator::Feedback(double now_s, const OperatorFeedback& fe
   if (!bound_ && !(bound_ = channels_.Bind(feedback))) return DeviceStatus::kUnsupported;
   channels_.Read(feedback, seen_);
   if (left_phase_ != LeftPhase::kOff) {
-    // the left hand needs the arm on the display (VmsArmDisplay publishes it)
+    // the left hand needs the arm on the display (VmsPlugin publishes it)
     if (!arm_bound_ && !(arm_bound_ = arm_channels_.Bind(feedback)))
       throw std::logic_error("vms_human: hands two_hand_hold needs the virtual arm on the display (feedback channels vms.link*)");
     arm_channels_.Read(feedback, arm_);

@@ -1,6 +1,9 @@
 #include <cstdio>
 #include "seeds/seed000/vms_plugin.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "twin/robot_view.h"
 
 #include <cmath>
@@ -29,6 +32,9 @@ VmsPlugin::VmsPlugin(std::string name, VmsPluginConfig config, const mjModel* m,
             VirtualHandMap(config_.hand_scale, config_.p_World_hand_init_m[1])},
       gestures_{GestureRecognizer(config_.gesture), GestureRecognizer(config_.gesture)},
       head_(config_.viewpoint) {
+  if (static_cast<int>(kin_.LinkPoses().size()) > kArmViewLinks)
+    throw std::invalid_argument("the VMS display shows at most " + std::to_string(kArmViewLinks - 1) + " links, the arm has " +
+                                std::to_string(kin_.LinkPoses().size() - 1));
   X_World_view_ = CameraPose(config_.viewpoint.X_World_Gaze, config_.viewpoint.initial);
   const Mat3 R = config_.rotation_follows_view ? Mat3(X_World_view_.linear()) : config_.R_World_View;
   for (int h = 0; h < 2; ++h) {
@@ -59,6 +65,9 @@ void VmsPlugin::Start(TickContext& ctx) {
   arm_qpos_adr_ = RobotView(ctx.m).QposAdr();
   joint_names_ = port_->Info().joint_names;
   nq_ = ctx.m->nq;
+  if (static_cast<int>(kin_.LinkPoses().size()) > kArmViewLinks)
+    throw std::invalid_argument("the VMS display shows at most " + std::to_string(kArmViewLinks - 1) + " links, the arm has " +
+                                std::to_string(kin_.LinkPoses().size() - 1));
   X_World_view_ = CameraPose(config_.viewpoint.X_World_Gaze, config_.viewpoint.initial);
   FillScene(ctx.time_s);
 }
@@ -78,6 +87,20 @@ void VmsPlugin::FillScene(double t) {
   }
   scene_.stamp_s = t;
   scene_.valid = true;
+}
+
+void VmsPlugin::DeclareFeedback(OperatorFeedback& feedback) {
+  channels_.Declare(feedback);
+  arm_channels_.Declare(feedback);
+}
+
+void VmsPlugin::PublishFeedback(double, OperatorFeedback& feedback) const {
+  channels_.Write(scene_, feedback);
+  // the kinematic copy is at the theta_d of the last update, as the scene's tcp; the hands'
+  // lines as the master drew them then (none before the first update)
+  std::array<HandState, 2> hands;
+  if (state_.cycles > 0) hands = master_.Output().hands;
+  arm_channels_.Write(ArmViewOf(kin_.LinkPoses(), hands), feedback);
 }
 
 bool VmsPlugin::FollowsCommands(const VecX& q) const {

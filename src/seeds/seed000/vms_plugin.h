@@ -23,6 +23,7 @@
 #include "seeds/seed000/pure/virtual_robot_master.h"
 #include "devices/operator_device.h"
 #include "devices/operator_feedback.h"
+#include "seeds/seed000/vms_arm_view.h"
 #include "seeds/seed000/vms_scene_view.h"
 #include "robots/robot_port.h"
 #include "plugins/overlay_source.h"
@@ -83,8 +84,10 @@ class VmsPlugin : public Plugin, public OverlaySource, public ViewpointSource, p
 
   // what the operator sees (the virtual scene), published on the feedback channel
   const VmsSceneView& Scene() const { return scene_; }
-  void DeclareFeedback(OperatorFeedback& feedback) override { channels_.Declare(feedback); }
-  void PublishFeedback(double now_s, OperatorFeedback& feedback) const override { channels_.Write(scene_, feedback); }
+  // the scene (VmsSceneView: tip, hands, actions, viewpoint) and the whole virtual arm
+  // (VmsArmView: link origins, the hands' lines to the robot) on one feedback channel
+  void DeclareFeedback(OperatorFeedback& feedback) override;
+  void PublishFeedback(double now_s, OperatorFeedback& feedback) const override;
   const VmsPluginState& State() const { return state_; }
   const VirtualRobotMaster& Master() const { return master_; }
   const VirtualRobotKinematics& Kinematics() const { return kin_; }
@@ -119,6 +122,7 @@ class VmsPlugin : public Plugin, public OverlaySource, public ViewpointSource, p
   size_t history_head_ = 0, history_size_ = 0;
   VmsSceneView scene_;
   VmsSceneChannels channels_ = MakeVmsSceneChannels();
+  VmsArmChannels arm_channels_ = MakeVmsArmChannels();
   VmsPluginState state_;
   Vec3 last_tcp_ = Vec3::Zero();
   const mjData* d_ = nullptr;     // the trial's data (ghost qpos is its qpos with the arm at theta_d)
