@@ -34,10 +34,10 @@ PluginStatus CartesianVelocity::Update(TickContext& ctx) {
   mj_kinematics(view_.Model(), scratch_.get());
   const Pose X_BaseFlange = view_.FlangeInBase(scratch_.get());
   LinearMove move;
-  move.X_BaseFlange = X_BaseFlange;
-  move.X_BaseFlange.translation() += v * config_.lookahead_s;
+  move.X_BaseTcp = X_BaseFlange;  // the flange is the TCP (X_FlangeTcp identity)
+  move.X_BaseTcp.translation() += v * config_.lookahead_s;
   const double angle = w.norm() * config_.lookahead_s;
-  if (angle > 0) move.X_BaseFlange.linear() = Eigen::AngleAxisd(angle, w.normalized()).toRotationMatrix() * X_BaseFlange.linear();
+  if (angle > 0) move.X_BaseTcp.linear() = Eigen::AngleAxisd(angle, w.normalized()).toRotationMatrix() * X_BaseFlange.linear();
   move.speed_m_s = std::max(v.norm(), 1e-3);  // a pure rotation still needs a line speed
   move.accel_m_s2 = config_.accel_m_s2;
   move.stream = true;

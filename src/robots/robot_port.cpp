@@ -28,3 +28,14 @@ const char* CommandName(const RobotCommand& c) {
 }
 
 }  // namespace teletwin
+
+namespace teletwin {
+
+bool IsExactIdentity(const Pose& X) { return X.matrix() == Pose::Identity().matrix(); }
+
+Pose FlangeTarget(const LinearMove& move) {
+  if (IsExactIdentity(move.X_FlangeTcp)) return move.X_BaseTcp;
+  return move.X_BaseTcp * move.X_FlangeTcp.inverse();
+}
+
+}  // namespace teletwin

@@ -50,12 +50,19 @@ struct JointMove {    // point-to-point joint target; the controller moves there
 struct JointServo {   // one sample of a streamed joint trajectory (servoj, MXT, RSI), every cycle
   VecX q_rad;
 };
-struct LinearMove {   // Cartesian line of the flange in the base frame (URScript movel(p, a, v))
-  Pose X_BaseFlange = Pose::Identity();
-  double speed_m_s = 0.25;   // v: tool speed along the line
-  double accel_m_s2 = 1.2;   // a: tool acceleration
+struct LinearMove {   // Cartesian line of the active TCP in the base frame (set_tcp, then movel(p, a, v))
+  Pose X_BaseTcp = Pose::Identity();    // target pose of the TCP in the base frame
+  Pose X_FlangeTcp = Pose::Identity();  // the active TCP: its pose in the flange frame (identity: the flange)
+  double speed_m_s = 0.25;   // v: TCP speed along the line
+  double accel_m_s2 = 1.2;   // a: TCP acceleration
   bool stream = false;       // true: replaces the running move and carries its speed (one per cycle)
 };
+// the flange pose that puts the move's TCP on its target, X_BaseTcp X_FlangeTcp^-1 (exactly
+// X_BaseTcp for the identity TCP)
+Pose FlangeTarget(const LinearMove& move);
+// true when X is the identity bit for bit (the flange as TCP: no product is formed, so a move
+// without a tool is computed exactly as before the TCP existed)
+bool IsExactIdentity(const Pose& X);
 struct GripperMove {  // finger target (m, 0 = closed)
   double opening_m = 0;
 };

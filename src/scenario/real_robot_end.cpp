@@ -50,7 +50,7 @@ PortStatus CollisionGuard::Send(double now_s, const RobotCommand& command) {
   if (const auto* j = std::get_if<JointMove>(&command)) q = j->q_rad;
   else if (const auto* j = std::get_if<JointServo>(&command)) q = j->q_rad;
   else if (const auto* l = std::get_if<LinearMove>(&command); l && arm_ && arm_->kinematics)
-    q = arm_->kinematics->Nearest(l->X_BaseFlange, inner_->State().q_rad);
+    q = arm_->kinematics->Nearest(FlangeTarget(*l), inner_->State().q_rad);
   if (q && q->size() == view_.Dof() && q->allFinite()) {
     std::string contact = ContactAt(*q);
     if (!contact.empty()) {

@@ -114,7 +114,8 @@ std::optional<VecX> TwinRobot::SolveIk(const Pose& X_BaseFlange, const VecX& q_s
 }
 
 PortStatus TwinRobot::SendLinear(double now_s, const LinearMove& move) {
-  const Pose& X_BaseFlange = move.X_BaseFlange;
+  // the flange that puts the move's TCP on its target (a point-to-point move: no line here)
+  const Pose X_BaseFlange = FlangeTarget(move);
   if (stopped_) return PortStatus::kSafetyStop;
   if (!X_BaseFlange.matrix().allFinite())
     return Refuse(now_s, PortStatus::kRefusedInvalid, "Cartesian target is not finite");

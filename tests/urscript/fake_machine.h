@@ -64,6 +64,14 @@ class FakeMachine : public Machine {
   void WriteOutputDouble(int n, double v) override { out_double[n] = v; }
   void WriteOutputBool(int n, bool v) override { out_bool[n] = v; }
   void TextMessage(const std::string& text) override { messages.push_back(text); }
+  // set_tcp: recorded as a call at this tick (kind "set_tcp"); the fake kinematics uses its x
+  std::string SetTcp(const Vec6& tcp) override {
+    calls.push_back({"set_tcp", tcp, true, 0, 0, 0, 0, 0, 0, ticks});
+    active_tcp = tcp;
+    active_tcp_x = tcp[0];
+    return "";
+  }
+  Vec6 TcpOffset() const override { return active_tcp; }
 
   // one controller cycle of the fake robot: a running motion gets one cycle closer to done
   void Tick() {
@@ -84,6 +92,7 @@ class FakeMachine : public Machine {
   Vec6 target_qd{};
   Vec6 target_pose{};
   double active_tcp_x = 0.1;
+  Vec6 active_tcp{0.1, 0, 0, 0, 0, 0};
   mutable Vec6 last_qnear{};
   int32_t in_int[48] = {};
   double in_double[48] = {};

@@ -42,6 +42,15 @@ Movel::Movel(const MovelConfig& config, const UrDh& dh) : config_(config), dh_(d
   }
 }
 
+Pose Movel::FlangeOf(const Pose& X_Base_tcp) const {
+  return tcp_is_flange_ ? X_Base_tcp : X_Base_tcp * X_Tcp_flange_;
+}
+
+Pose Movel::TcpPose(const Joint6& q_rad) const {
+  const Pose X_Base_flange = UrForwardKinematics(q_rad, dh_);
+  return tcp_is_flange_ ? X_Base_flange : X_Base_flange * X_Flange_tcp_;
+}
+
 Pose Movel::PoseAt(double s) const {
   Pose X = Pose::Identity();
   X.translation() = p_start_m_ + s * (p_goal_m_ - p_start_m_);
@@ -57,11 +66,15 @@ bool Movel::SetToolLimits(double speed_m_s, double accel_m_s2) {
 }
 
 MovelStatus Movel::Start(const Joint6& q_start_rad, const Pose& X_Base_target,
-                         double initial_speed_m_s) {
+                         double initial_speed_m_s, const Pose& X_Flange_tcp) {
   sample_ = MovelSample{};
   sample_.q_rad = q_start_rad;
-  X_start_ = UrForwardKinematics(q_start_rad, dh_);
-  sample_.X_Base_flange = X_start_;
+  X_Flange_tcp_ = X_Flange_tcp;
+  tcp_is_flange_ = X_Flange_tcp.matrix() == Pose::Identity().matrix();
+  X_Tcp_flange_ = tcp_is_flange_ ? Pose::Identity() : X_Flange_tcp.inverse();
+  sample_.X_Base_flange = UrForwardKinematics(q_start_rad, dh_);
+  X_start_ = tcp_is_flange_ ? sample_.X_Base_flange : sample_.X_Base_flange * X_Flange_tcp_;
+  sample_.X_Base_tcp = X_start_;
   p_start_m_ = X_start_.translation();
   p_goal_m_ = X_Base_target.translation();
   q_start_ = Quat(X_start_.linear()).normalized();
@@ -71,7 +84,7 @@ MovelStatus Movel::Start(const Joint6& q_start_rad, const Pose& X_Base_target,
   angle_rad_ = q_start_.angularDistance(q_goal_);
 
   // the target must be reachable from here (the line itself is checked sample by sample)
-  const IkResult goal = UrInverseKinematicsNearest(X_Base_target, q_start_rad, dh_, config_.range);
+  const IkResult goal = UrInverseKinematicsNearest(FlangeOf(X_Base_target), q_start_rad, dh_, config_.range);
   if (goal.status != IkStatus::kOk) {
     sample_.status = MovelStatus::kStoppedUnreachable;
     return sample_.status;
@@ -123,8 +136,9 @@ const MovelSample& Movel::Step() {
   bool limited = false;
   for (int iter = 0;; ++iter) {
     const double s_new = land ? 1.0 : s + step;
-    const Pose X = PoseAt(s_new);
-    const IkResult ik = UrInverseKinematicsNearest(X, q_prev, dh_, config_.range);
+    const Pose X = PoseAt(s_new);  // the TCP on the line
+    const Pose X_flange = FlangeOf(X);
+    const IkResult ik = UrInverseKinematicsNearest(X_flange, q_prev, dh_, config_.range);
     if (ik.status != IkStatus::kOk) {
       sample_.status = MovelStatus::kStoppedUnreachable;
       sample_.qd_rad_s.setZero();
@@ -138,9 +152,10 @@ const MovelSample& Movel::Step() {
                                   (config_.joint_speed_limit_rad_s[i] * dt));
     if (ratio <= 1.0) {
       sample_.qd_rad_s = (ik.q_rad - q_prev) / dt;
-      sample_.tool_speed_m_s = (X.translation() - sample_.X_Base_flange.translation()).norm() / dt;
+      sample_.tool_speed_m_s = (X.translation() - sample_.X_Base_tcp.translation()).norm() / dt;
       sample_.q_rad = ik.q_rad;
-      sample_.X_Base_flange = X;
+      sample_.X_Base_flange = X_flange;
+      sample_.X_Base_tcp = X;
       sample_.s = s_new;
       break;
     }

@@ -1,11 +1,12 @@
 #pragma once
 // The UR controller's movel as pure code (seed 003 sends every target "with movel command by
-// URScript"): a straight tool-flange line in Cartesian space from the current pose to the target,
+// URScript"): a straight line of the active TCP (set_tcp: a pose in the flange frame; identity,
+// the default, is the flange itself) in Cartesian space from the current pose to the target,
 // position along the line and orientation slerped on the same normalised path parameter
-// s in [0, 1], with a trapezoidal profile of s that keeps
+// s in [0, 1], as a UR controller interpolates its TCP, with a trapezoidal profile of s that keeps
 //   tool speed <= v,  tool acceleration <= a,  angular speed <= w,  angular acceleration <= dw,
-// sampled every control period (UR CB: 8 ms, 125 Hz). Each sample is solved by the analytic IK
-// nearest to the previous joint solution. Where a joint would exceed its speed limit (UR:
+// sampled every control period (UR CB: 8 ms, 125 Hz). Each sample's flange pose
+// X_Base_tcp(s) X_Flange_tcp^-1 is solved by the analytic IK nearest to the previous joint solution. Where a joint would exceed its speed limit (UR:
 // 180 deg/s) the step of s is shortened until it does not, which slows the tool down; the sample
 // reports it. No look-ahead: the slow-down happens within the cycle that would violate the limit,
 // so during it the tool deceleration may exceed a (flagged as joint_speed_limited).
@@ -43,25 +44,26 @@ struct MovelSample {
   Joint6 q_rad = Joint6::Zero();              // joint command [rad]
   Joint6 qd_rad_s = Joint6::Zero();           // joint speed over the last period [rad/s]
   Pose X_Base_flange = Pose::Identity();      // commanded flange pose (FK of q) in the base frame
+  Pose X_Base_tcp = Pose::Identity();         // commanded TCP pose (on the line) in the base frame
   double s = 0.0;                             // path parameter in [0, 1]
-  double tool_speed_m_s = 0.0;                // |dp/dt| over the last period [m/s]
+  double tool_speed_m_s = 0.0;                // |dp/dt| of the TCP over the last period [m/s]
   double time_s = 0.0;                        // time since Start() [s]
   MovelStatus status = MovelStatus::kIdle;
   bool joint_speed_limited = false;           // the step was shortened for a joint speed limit
 };
 
-// A linear move of the UR flange, one Step() per control period.
+// A linear move of the UR's TCP, one Step() per control period.
 class Movel {
  public:
   // throws std::invalid_argument naming the field and value for a non-positive limit or period
   explicit Movel(const MovelConfig& config = {}, const UrDh& dh = {});
 
-  // starts a move from joint configuration q_start to the flange target X_Base_target; an
-  // initial path speed (m/s along the new line, e.g. when blending) may be carried over;
-  // returns kMoving, kArrived (already there) or kStoppedUnreachable (target not reachable
-  // from the start branch)
+  // starts a move from joint configuration q_start to the TCP target X_Base_target (the pose of
+  // the TCP X_Flange_tcp in the base frame; with the identity TCP, the flange); an initial path
+  // speed (m/s along the new line, e.g. when blending) may be carried over; returns kMoving,
+  // kArrived (already there) or kStoppedUnreachable (target not reachable from the start branch)
   MovelStatus Start(const Joint6& q_start_rad, const Pose& X_Base_target,
-                    double initial_speed_m_s = 0.0);
+                    double initial_speed_m_s = 0.0, const Pose& X_Flange_tcp = Pose::Identity());
 
   // the tool speed v and acceleration a of the next Start (URScript movel(pose, a, v)); false
   // (limits unchanged) for a non-positive or non-finite value
@@ -73,14 +75,21 @@ class Movel {
   const MovelSample& Last() const { return sample_; }
   double PathLength_m() const { return length_m_; }
   double PathAngle_rad() const { return angle_rad_; }
+  // the TCP of the running move (flange frame)
+  const Pose& Tcp() const { return X_Flange_tcp_; }
+  // the TCP pose of joint configuration q with this move's TCP
+  Pose TcpPose(const Joint6& q_rad) const;
   const MovelConfig& Config() const { return config_; }
 
  private:
-  Pose PoseAt(double s) const;
+  Pose PoseAt(double s) const;    // the TCP on the line at s
+  Pose FlangeOf(const Pose& X_Base_tcp) const;  // the flange pose putting the TCP there
 
   MovelConfig config_;
   UrDh dh_;
-  Pose X_start_ = Pose::Identity();
+  Pose X_start_ = Pose::Identity();  // the TCP at the start
+  Pose X_Flange_tcp_ = Pose::Identity(), X_Tcp_flange_ = Pose::Identity();
+  bool tcp_is_flange_ = true;  // identity TCP: no products formed (bit-identical flange lines)
   Vec3 p_start_m_ = Vec3::Zero(), p_goal_m_ = Vec3::Zero();
   Quat q_start_ = Quat::Identity(), q_goal_ = Quat::Identity();
   double length_m_ = 0.0, angle_rad_ = 0.0;

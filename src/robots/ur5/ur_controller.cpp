@@ -44,7 +44,7 @@ PortStatus UrController::Send(double now_s, const RobotCommand& command) {
       if (events_) events_->Add(now_s, "command_refused", name_, buf);
       return PortStatus::kRefusedInvalid;
     }
-    return l->stream ? ServoL(now_s, l->X_BaseFlange) : MoveL(now_s, l->X_BaseFlange);
+    return l->stream ? ServoL(now_s, l->X_BaseTcp, l->X_FlangeTcp) : MoveL(now_s, l->X_BaseTcp, l->X_FlangeTcp);
   }
   if (const auto* j = std::get_if<JointMove>(&command)) return PassJoint(now_s, command, j->q_rad);
   if (const auto* j = std::get_if<JointServo>(&command)) return PassJoint(now_s, command, j->q_rad);
@@ -68,24 +68,24 @@ PortStatus UrController::PassJoint(double now_s, const RobotCommand& command, co
   return st;
 }
 
-PortStatus UrController::Start(double now_s, const Pose& X_target, double initial_speed_m_s) {
-  if (!X_target.matrix().allFinite()) {
+PortStatus UrController::Start(double now_s, const Pose& X_target, double initial_speed_m_s, const Pose& X_Flange_tcp) {
+  if (!X_target.matrix().allFinite() || !X_Flange_tcp.matrix().allFinite()) {
     if (events_) events_->Add(now_s, "command_refused", name_, "movel target is not finite");
     return PortStatus::kRefusedInvalid;
   }
   if (!EnsureSetpoint(now_s)) return PortStatus::kNoData;
-  const vr::MovelStatus st = movel_.Start(q_cmd_, X_target, initial_speed_m_s);
+  const vr::MovelStatus st = movel_.Start(q_cmd_, X_target, initial_speed_m_s, X_Flange_tcp);
   if (st == vr::MovelStatus::kStoppedUnreachable) {
     ++unreachable_;
     if (!unreachable_event_ && events_) {
       const Vec3 p = X_target.translation();
       char buf[160];
-      std::snprintf(buf, sizeof(buf), "movel target (%.4f, %.4f, %.4f) m is not reachable: holding", p.x(), p.y(), p.z());
+      std::snprintf(buf, sizeof(buf), "movel target (%.4f, %.4f, %.4f) m of the TCP is not reachable: holding", p.x(), p.y(), p.z());
       events_->Add(now_s, "command_refused", name_, buf);
     }
     unreachable_event_ = true;
     // hold where we are: a zero-length move to the current setpoint
-    movel_.Start(q_cmd_, vr::UrForwardKinematics(q_cmd_, config_.dh));
+    movel_.Start(q_cmd_, movel_.TcpPose(q_cmd_), 0.0, X_Flange_tcp);
     active_ = true;
     return PortStatus::kRefusedInvalid;
   }
@@ -94,22 +94,23 @@ PortStatus UrController::Start(double now_s, const Pose& X_target, double initia
   return PortStatus::kOk;
 }
 
-PortStatus UrController::MoveL(double now_s, const Pose& X_Base_flange_target) {
-  return Start(now_s, X_Base_flange_target, 0.0);
+PortStatus UrController::MoveL(double now_s, const Pose& X_Base_tcp_target, const Pose& X_Flange_tcp) {
+  return Start(now_s, X_Base_tcp_target, 0.0, X_Flange_tcp);
 }
 
-PortStatus UrController::ServoL(double now_s, const Pose& X_Base_flange_target) {
-  // the new line starts with the speed the tool has now
+PortStatus UrController::ServoL(double now_s, const Pose& X_Base_tcp_target, const Pose& X_Flange_tcp) {
+  // the new line starts with the speed the TCP has now
   const bool moving = active_ && (movel_.Last().status == vr::MovelStatus::kMoving ||
                                   movel_.Last().status == vr::MovelStatus::kBlending);
-  return Start(now_s, X_Base_flange_target, moving ? movel_.Last().tool_speed_m_s : 0.0);
+  return Start(now_s, X_Base_tcp_target, moving ? movel_.Last().tool_speed_m_s : 0.0, X_Flange_tcp);
 }
 
 PortStatus UrController::Hold(double now_s) {
   if (!EnsureSetpoint(now_s)) return PortStatus::kNoData;
   // braking along the current line would need the remaining profile; a stream target at the
   // setpoint stops within one cycle's worth of speed, which the twin's limiter smooths
-  return Start(now_s, vr::UrForwardKinematics(q_cmd_, config_.dh), 0.0);
+  const Pose tcp = movel_.Tcp();  // a copy: Start replaces the move's
+  return Start(now_s, movel_.TcpPose(q_cmd_), 0.0, tcp);
 }
 
 PortStatus UrController::Cycle(double now_s) {

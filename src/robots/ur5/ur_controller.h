@@ -2,16 +2,20 @@
 // Emulation of the UR controller's motion commands at the robot end, behind the link (seed 003
 // sends every target "with movel command by URScript"): a RobotPort in front of the twin that
 // takes LinearMove commands, runs vr::Movel every control cycle (UR CB: 8 ms) under the tool speed
-// v and acceleration a the command carries, solves each sample with the closed-form UR5 IK
+// v and acceleration a the command carries, on a line of the TCP the command carries (its
+// X_FlangeTcp, as set_tcp sets a UR's active TCP; the flange when identity), solves each sample's
+// flange pose X_BaseTcp X_FlangeTcp^-1 with the closed-form UR5 IK
 // (nearest solution; joint speed limits kept by shortening the step) and sends the joint setpoint
 // to the port behind it (the twin, whose Send enforces ranges and speed limits again) as a joint
 // stream sample. Joint and gripper commands pass through unchanged; Hold stops the move.
 //
-//   LinearMove{stream = false}  one movel from the current setpoint to X, ends at rest on X;
+//   LinearMove{stream = false}  one movel of the TCP from the current setpoint to X, ends at rest
+//                               on X;
 //   LinearMove{stream = true}   a stream, one target per cycle (the seed's teleoperation): each
-//                               replaces the running move by a new line from the current setpoint
-//                               to X, carrying the current tool speed (a new URScript movel
+//                               replaces the running move by a new TCP line from the current
+//                               setpoint to X, carrying the current TCP speed (a new URScript movel
 //                               interrupting the previous one).
+// The last move's TCP stays the active one (Tcp()): Hold brakes it there.
 // The same emulation is what a UR controller emulator would expose on real sockets. Every call
 // returns a status and never throws. Pure code (no MuJoCo).
 
@@ -54,11 +58,12 @@ class UrController : public ControllerEmulation {
   const JointState& State() const override { return inner_->State(); }
   PortStatus Send(double now_s, const RobotCommand& command) override;
 
-  // starts a movel from the current setpoint to the flange target (base frame); kRefusedInvalid
-  // (with an event) when the target is not reachable, kNoData before the first robot state
-  PortStatus MoveL(double now_s, const Pose& X_Base_flange_target);
-  // streaming target (one per cycle): replaces the running move, carrying the tool speed
-  PortStatus ServoL(double now_s, const Pose& X_Base_flange_target);
+  // starts a movel of the TCP X_Flange_tcp (flange frame; identity: the flange) from the current
+  // setpoint to its target (base frame); kRefusedInvalid (with an event) when the target is not
+  // reachable, kNoData before the first robot state
+  PortStatus MoveL(double now_s, const Pose& X_Base_tcp_target, const Pose& X_Flange_tcp = Pose::Identity());
+  // streaming target (one per cycle): replaces the running move, carrying the TCP speed
+  PortStatus ServoL(double now_s, const Pose& X_Base_tcp_target, const Pose& X_Flange_tcp = Pose::Identity());
   // holds: the current setpoint becomes the target (decelerating a running move to rest)
   PortStatus Hold(double now_s);
   // one control cycle: advances the move and sends the joint setpoint to the inner port
@@ -69,8 +74,10 @@ class UrController : public ControllerEmulation {
   PortStatus Advance(double now_s) override { return Cycle(now_s); }
   void ReportMetrics(std::map<std::string, double>& metrics) const override;
 
-  // the last movel sample (joint setpoint, commanded flange pose, status)
+  // the last movel sample (joint setpoint, commanded flange and TCP poses, status)
   const vr::MovelSample& Last() const { return movel_.Last(); }
+  // the active TCP: the last move's (flange frame; identity before the first)
+  const Pose& Tcp() const { return movel_.Tcp(); }
   // commanded joint setpoint (6) [rad]; valid once HasSetpoint()
   const vr::Joint6& Setpoint() const { return q_cmd_; }
   bool HasSetpoint() const { return have_q_; }
@@ -84,7 +91,7 @@ class UrController : public ControllerEmulation {
  private:
   bool EnsureSetpoint(double now_s);
   PortStatus PassJoint(double now_s, const RobotCommand& command, const VecX& q_target_rad);
-  PortStatus Start(double now_s, const Pose& X_target, double initial_speed_m_s);
+  PortStatus Start(double now_s, const Pose& X_target, double initial_speed_m_s, const Pose& X_Flange_tcp);
 
   RobotPort* inner_;
   UrControllerConfig config_;

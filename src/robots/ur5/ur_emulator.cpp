@@ -393,7 +393,11 @@ std::string UrEmulator::MoveJ(const urscript::Vec6& target, bool is_pose, double
   EnsureSetpoint();
   Vec6 q;
   if (is_pose) {
-    auto sol = arm_.kinematics->Nearest(PoseFromUrVector(target), VecX(q_set_));
+    // the pose is the active TCP's: the flange that puts it there
+    LinearMove at;
+    at.X_BaseTcp = PoseFromUrVector(target);
+    at.X_FlangeTcp = X_FlangeTcp_;
+    auto sol = arm_.kinematics->Nearest(FlangeTarget(at), VecX(q_set_));
     if (!sol) return "movej: the pose has no inverse kinematics solution inside the joint ranges";
     q = sol->head<6>();
   } else {
@@ -421,8 +425,10 @@ std::string UrEmulator::MoveL(const urscript::Vec6& target, bool is_pose, double
   EnsureSetpoint();
   (void)t;
   (void)r;
+  // the line of the active TCP to the pose (or to the TCP pose of the joint target)
   LinearMove m;
-  m.X_BaseFlange = is_pose ? PoseFromUrVector(target) : arm_.kinematics->Fk(VecX(ToEig(target)));
+  m.X_BaseTcp = is_pose ? PoseFromUrVector(target) : TcpPoseOf(VecX(ToEig(target)));
+  m.X_FlangeTcp = X_FlangeTcp_;
   m.speed_m_s = v;
   m.accel_m_s2 = a;
   // a movel while another runs replaces it, carrying the tool speed (a thread killed and restarted
@@ -536,18 +542,34 @@ urscript::Vec6 UrEmulator::TargetQ() const { return snap_.target_q; }
 urscript::Vec6 UrEmulator::TargetQd() const { return snap_.target_qd; }
 urscript::Vec6 UrEmulator::TargetTcpPose() const { return snap_.target_tcp_pose; }
 
-// the tool is the flange (the controller's TCP is not settable here: set_tcp is not emulated); a
-// given tcp offset is applied on the flange
+Pose UrEmulator::TcpPoseOf(const VecX& q) const {
+  const Pose X = arm_.kinematics->Fk(q);
+  return IsExactIdentity(X_FlangeTcp_) ? X : X * X_FlangeTcp_;
+}
+
+std::string UrEmulator::SetTcp(const urscript::Vec6& tcp) {
+  for (size_t k = 0; k < 6; ++k)
+    if (!std::isfinite(tcp[k])) return "set_tcp: item " + std::to_string(k) + " is not a finite number";
+  X_FlangeTcp_ = PoseFromUrVector(tcp);
+  std::ostringstream m;
+  m << "set_tcp: p[" << tcp[0] << ", " << tcp[1] << ", " << tcp[2] << ", " << tcp[3] << ", " << tcp[4] << ", " << tcp[5] << "]";
+  Log(m.str());
+  return "";
+}
+
+urscript::Vec6 UrEmulator::TcpOffset() const { return UrPoseVector(X_FlangeTcp_); }
+
+// a given tcp offset (flange frame) is applied on the flange; none: the active TCP
 urscript::Vec6 UrEmulator::ForwardKin(const urscript::Vec6& q, const urscript::Vec6* tcp) const {
   Pose X = arm_.kinematics->Fk(VecX(ToEig(q)));
-  if (tcp) X = X * PoseFromUrVector(*tcp);
+  X = X * (tcp ? PoseFromUrVector(*tcp) : X_FlangeTcp_);
   return UrPoseVector(X);
 }
 
 std::string UrEmulator::InverseKin(const urscript::Vec6& x, const urscript::Vec6& qnear, const urscript::Vec6* tcp,
                                    urscript::Vec6* q) const {
   Pose X = PoseFromUrVector(x);
-  if (tcp) X = X * PoseFromUrVector(*tcp).inverse();
+  X = X * (tcp ? PoseFromUrVector(*tcp) : X_FlangeTcp_).inverse();
   auto sol = arm_.kinematics->Nearest(X, VecX(ToEig(qnear)));
   if (!sol) return "no solution inside the joint ranges";
   *q = ToArr(*sol);
@@ -557,7 +579,7 @@ std::string UrEmulator::InverseKin(const urscript::Vec6& x, const urscript::Vec6
 urscript::Vec6 UrEmulator::ActualTcpPose() const {
   const JointState& s = controller_->State();
   if (!s.valid) return {};
-  return UrPoseVector(arm_.kinematics->Fk(s.q_rad));
+  return UrPoseVector(TcpPoseOf(s.q_rad));
 }
 
 void UrEmulator::StepMotion() {
@@ -597,11 +619,15 @@ void UrEmulator::StepMotion() {
       double lead = dv.head<3>().norm();
       if (lead > motion_a_ * dt) dv *= motion_a_ * dt / lead;
       tool_twist_ += dv;
-      Pose X = arm_.kinematics->Fk(VecX(q_set_));
+      // the twist moves the active TCP (its origin and about it)
+      LinearMove at;
+      at.X_FlangeTcp = X_FlangeTcp_;
+      Pose& X = at.X_BaseTcp;
+      X = TcpPoseOf(VecX(q_set_));
       X.translation() += tool_twist_.head<3>() * dt;
       Vec3 w = tool_twist_.tail<3>() * dt;
       if (w.norm() > 0) X.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * X.linear();
-      auto sol = arm_.kinematics->Nearest(X, VecX(q_set_));
+      auto sol = arm_.kinematics->Nearest(FlangeTarget(at), VecX(q_set_));
       if (!sol) {
         ProtectiveStop("speedl: the tool left the reachable workspace", 153, 1);
         if (script_) script_->Stop();
@@ -631,14 +657,14 @@ void UrEmulator::FillSnapshot() {
       snap_.actual_q[j] = s.q_rad[static_cast<int>(j)];
       snap_.actual_qd[j] = s.qd_rad[static_cast<int>(j)];
     }
-    snap_.actual_tcp_pose = UrPoseVector(arm_.kinematics->Fk(s.q_rad));
+    snap_.actual_tcp_pose = UrPoseVector(TcpPoseOf(s.q_rad));
   }
   Vec6 qt = have_set_ ? q_set_ : (controller_->HasSetpoint() ? Vec6(controller_->Setpoint()) : Vec6(s.q_rad.head<6>()));
   for (size_t j = 0; j < 6; ++j) {
     snap_.target_q[j] = qt[static_cast<int>(j)];
     snap_.target_qd[j] = have_set_ ? qd_set_[static_cast<int>(j)] : 0.0;
   }
-  snap_.target_tcp_pose = UrPoseVector(arm_.kinematics->Fk(VecX(qt)));
+  snap_.target_tcp_pose = UrPoseVector(TcpPoseOf(VecX(qt)));
   snap_.robot_mode = robot_mode_;
   snap_.safety_mode = safety_mode_;
   snap_.safety_status = safety_mode_;
@@ -667,6 +693,7 @@ void UrEmulator::SendPeriodic() {
     p.q_target = snap_.target_q;
     p.qd = snap_.actual_qd;
     p.tcp_pose = snap_.actual_tcp_pose;
+    p.tcp_offset = UrPoseVector(X_FlangeTcp_);
     std::string pkg = EncodeRobotState(p, static_cast<int>(config_.Version().major));
     Broadcast("primary", pkg);
     Broadcast("secondary", pkg);

@@ -95,6 +95,11 @@ class UrEmulator final : public urscript::Machine {
   urscript::Vec6 ForwardKin(const urscript::Vec6& q, const urscript::Vec6* tcp) const override;
   std::string InverseKin(const urscript::Vec6& x, const urscript::Vec6& qnear, const urscript::Vec6* tcp,
                          urscript::Vec6* q) const override;
+  // set_tcp: the active TCP (flange frame) of the next movel, movej to a pose, speedl, and of every
+  // reported TCP pose (get_actual_tcp_pose, RTDE actual_TCP_pose and target_TCP_pose, the primary
+  // interface's tool pose and tcp offset); a running movel keeps the TCP it started with
+  std::string SetTcp(const urscript::Vec6& tcp) override;
+  urscript::Vec6 TcpOffset() const override;
   int32_t ReadInputInt(int n) const override { return regs_.in_int[static_cast<size_t>(n)]; }
   double ReadInputDouble(int n) const override { return regs_.in_double[static_cast<size_t>(n)]; }
   bool ReadInputBool(int n) const override { return regs_.in_bits[static_cast<size_t>(n)]; }
@@ -111,6 +116,8 @@ class UrEmulator final : public urscript::Machine {
   int SafetyMode() const { return safety_mode_; }
   bool ProgramRunning() const { return script_ && script_->Running(); }
   const RegisterFile& Registers() const { return regs_; }
+  // the active TCP (flange frame; identity until a program sets one)
+  const Pose& Tcp() const { return X_FlangeTcp_; }
   long ProtectiveStops() const { return protective_stops_; }
   long ProgramsStarted() const { return programs_started_; }
   const std::string& LastProgramError() const { return last_program_error_; }
@@ -136,6 +143,7 @@ class UrEmulator final : public urscript::Machine {
   void HoldMotion();
   void Log(const std::string& line);
   void FillSnapshot();
+  Pose TcpPoseOf(const VecX& q) const;  // the active TCP's pose at joints q (base frame)
   uint64_t StampUs() const { return static_cast<uint64_t>(now_s_ * 1e6); }
 
   UrController* controller_;
@@ -174,6 +182,7 @@ class UrEmulator final : public urscript::Machine {
   std::unique_ptr<JointMotionLimiter> movej_;
   bool movel_started_ = false;
   double servo_until_s_ = 0;
+  Pose X_FlangeTcp_ = Pose::Identity();  // the active TCP (set_tcp); the installation's: the flange
 };
 
 }  // namespace teletwin::ur

@@ -19,8 +19,10 @@ const std::vector<std::string> kOutputs{"timestamp",    "actual_q",      "actual
                                         "robot_mode",   "safety_mode",   "runtime_state",
                                         "output_int_register_24", "output_int_register_25"};
 std::vector<std::string> InputNames() {
-  std::vector<std::string> v{"input_int_register_24", "input_int_register_25", "input_int_register_26"};
+  std::vector<std::string> v{"input_int_register_24", "input_int_register_25", "input_int_register_26",
+                             "input_int_register_27"};
   for (int k = 0; k < 8; ++k) v.push_back("input_double_register_" + std::to_string(kRegValues + k));
+  for (int k = 0; k < 6; ++k) v.push_back("input_double_register_" + std::to_string(kRegTcp + k));
   return v;
 }
 std::string Join(const std::vector<std::string>& v) {
@@ -44,8 +46,10 @@ std::string Num(double x) {
 
 // teletwin's control program (docs/UR.md): a command word, a sequence number and a target in the
 // input registers 24-31, one package per driver cycle; the robot stops when the sequence number
-// stands still for longer than the link timeout. ${P}: the driver cycle, ${T}: the link timeout,
-// ${A}: stopj's deceleration, ${Q}: the six target registers as a list.
+// stands still for longer than the link timeout; a movel whose TCP id (int 27) is new sets the TCP
+// from doubles 32..37 first (set_tcp). ${P}: the driver cycle, ${T}: the link timeout,
+// ${A}: stopj's deceleration, ${Q}: the six target registers as a list, ${C}: the TCP registers
+// as a pose.
 constexpr const char* kControlProgram = R"(def teletwin_control():
   global mv_q = [0, 0, 0, 0, 0, 0]
   global mv_a = 1.0
@@ -68,6 +72,7 @@ constexpr const char* kControlProgram = R"(def teletwin_control():
   end
   last_seq = read_input_integer_register(25)
   last_target = read_input_integer_register(26)
+  last_tcp = read_input_integer_register(27)
   silent = 0.0
   running = True
   write_output_integer_register(24, 1)
@@ -96,6 +101,11 @@ constexpr const char* kControlProgram = R"(def teletwin_control():
       if tgt != last_target:
         last_target = tgt
         stop_mover()
+        tcp = read_input_integer_register(27)
+        if cmd == 3 and tcp != last_tcp:
+          last_tcp = tcp
+          set_tcp(${C})
+        end
         mv_q = ${Q}
         mv_a = read_input_float_register(30)
         mv_v = read_input_float_register(31)
@@ -122,8 +132,14 @@ std::string UrControlProgram(double cycle_s, double timeout_s, double stop_decel
   std::string q = "[";
   for (int k = 0; k < 6; ++k) q += (k ? ", " : "") + std::string("read_input_float_register(") + std::to_string(kRegValues + k) + ")";
   q += "]";
-  const std::pair<const char*, std::string> fill[] = {
-      {"${P}", Num(cycle_s)}, {"${T}", Num(timeout_s)}, {"${A}", Num(stop_decel_rad_s2)}, {"${Q}", q}};
+  std::string tcp = "p[";
+  for (int k = 0; k < 6; ++k) tcp += (k ? ", " : "") + std::string("read_input_float_register(") + std::to_string(kRegTcp + k) + ")";
+  tcp += "]";
+  const std::pair<const char*, std::string> fill[] = {{"${P}", Num(cycle_s)},
+                                                      {"${T}", Num(timeout_s)},
+                                                      {"${A}", Num(stop_decel_rad_s2)},
+                                                      {"${Q}", q},
+                                                      {"${C}", tcp}};
   std::string s = kControlProgram;
   for (const auto& [key, value] : fill)
     for (size_t at = s.find(key); at != std::string::npos; at = s.find(key, at + value.size())) s.replace(at, 4, value);
@@ -485,12 +501,21 @@ PortStatus UrRtdeDriver::Send(double now_s, const RobotCommand& command) {
     return PortStatus::kOk;
   }
   if (const auto* l = std::get_if<LinearMove>(&command)) {
-    if (!l->X_BaseFlange.matrix().allFinite() || !(l->speed_m_s > 0) || !(l->accel_m_s2 > 0))
+    if (!l->X_BaseTcp.matrix().allFinite() || !l->X_FlangeTcp.matrix().allFinite() || !(l->speed_m_s > 0) ||
+        !(l->accel_m_s2 > 0))
       return Refuse(now_s, PortStatus::kRefusedInvalid, "linear_move: not finite or a non-positive speed");
-    auto q = arm_.kinematics->Nearest(l->X_BaseFlange, state_.q_rad);
+    auto q = arm_.kinematics->Nearest(FlangeTarget(*l), state_.q_rad);
     if (!q) return Refuse(now_s, PortStatus::kRefusedRange, "linear_move: the pose has no solution inside the joint ranges");
     word_ = UrCommandWord::kMoveL;
-    auto pv = UrPoseVector(l->X_BaseFlange);
+    // the controller's active TCP: set_tcp before this movel when it is not the one last set
+    // (the first line move always sets it: the installation's TCP is not known here)
+    if (tcp_id_ == 0 || l->X_FlangeTcp.matrix() != last_tcp_.matrix()) {
+      ++tcp_id_;
+      ++tcp_changes_;
+      last_tcp_ = l->X_FlangeTcp;
+      tcp_values_ = UrPoseVector(l->X_FlangeTcp);
+    }
+    auto pv = UrPoseVector(l->X_BaseTcp);
     for (size_t k = 0; k < 6; ++k) values_[k] = pv[k];
     values_[6] = l->accel_m_s2;
     values_[7] = l->speed_m_s;
@@ -523,7 +548,9 @@ PortStatus UrRtdeDriver::Write(double now_s) {
   w.I32(static_cast<int32_t>(word_));
   w.I32(sequence_);
   w.I32(target_id_);
+  w.I32(tcp_id_);
   for (double x : values_) w.F64(x);
+  for (double x : tcp_values_) w.F64(x);
   std::string err;
   if (!replay_) sent_wall_s_[sequence_] = MonotonicNow();
   if (sent_wall_s_.size() > 4096) sent_wall_s_.erase(sent_wall_s_.begin());
@@ -561,6 +588,7 @@ void UrRtdeDriver::ReportMetrics(std::map<std::string, double>& metrics) const {
   metrics["link.packages_in"] = static_cast<double>(packages_in_);
   metrics["link.packages_out"] = static_cast<double>(packages_out_);
   metrics["robot.commands_refused"] = static_cast<double>(refused_);
+  metrics["robot.tcp_changes"] = static_cast<double>(tcp_changes_);
   metrics["robot.controller_messages"] = static_cast<double>(messages_);
   metrics["robot.protective_stops"] = static_cast<double>(protective_stops_);
 }

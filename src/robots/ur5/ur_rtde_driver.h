@@ -41,8 +41,9 @@ struct UrRtdeDriverConfig {
 };
 
 // the registers the control program uses (docs/UR.md)
-inline constexpr int kRegCommand = 24, kRegSequence = 25, kRegTarget = 26;  // input ints
+inline constexpr int kRegCommand = 24, kRegSequence = 25, kRegTarget = 26, kRegTcpId = 27;  // input ints
 inline constexpr int kRegValues = 24;                                      // input doubles 24..31
+inline constexpr int kRegTcp = 32;                                         // input doubles 32..37: the TCP
 inline constexpr int kRegStatus = 24, kRegEcho = 25;                       // output ints
 // command words
 enum class UrCommandWord : int { kIdle = 0, kServoJ = 1, kMoveJ = 2, kMoveL = 3, kStop = 4, kEnd = 5 };
@@ -102,6 +103,12 @@ class UrRtdeDriver final : public RecordingDriver {
   int32_t sequence_ = 0, target_id_ = 0;
   VecX last_q_cmd_;
   bool have_q_cmd_ = false;
+  // the TCP of line moves: the program calls set_tcp with doubles 32..37 before a movel whose TCP
+  // id (int 27) it has not set yet; a new id whenever a LinearMove's TCP differs from the last
+  std::array<double, 6> tcp_values_{};
+  int32_t tcp_id_ = 0;
+  Pose last_tcp_ = Pose::Identity();
+  long tcp_changes_ = 0;
   std::optional<double> gripper_target_;
   // metrics
   long packages_in_ = 0, packages_out_ = 0, refused_ = 0, messages_ = 0, protective_stops_ = 0;

@@ -16,6 +16,9 @@ VrTeleop::VrTeleop(std::string name, VrTeleopConfig config, OperatorDevice* devi
   if (!(config_.gripper_point_m >= 0 && config_.gripper_point_m <= 1))
     throw std::invalid_argument("VrTeleopConfig.gripper_point_m = " + std::to_string(config_.gripper_point_m) + ": must be in [0, 1] m");
   X_FlangeGripper_.translation() = Vec3(0, 0, config_.gripper_point_m);
+  // the movels' TCP is p_g (set_tcp(p[0, 0, gripper_point_m, 0, 0, 0])): the controller moves the
+  // gripper point of eq. 7 on the line, not the flange
+  move.X_FlangeTcp = X_FlangeGripper_;
   hand_path_.reserve(config_.path_capacity);
   gripper_path_.reserve(config_.path_capacity);
   path_t_.reserve(config_.path_capacity);
@@ -69,7 +72,7 @@ PluginStatus VrTeleop::Update(TickContext& ctx) {
       }
     }
     if (cmd_.engaged) {
-      std::get<LinearMove>(move_).X_BaseFlange = cmd_.X_Robot_gripper_target * X_FlangeGripper_.inverse();
+      std::get<LinearMove>(move_).X_BaseTcp = cmd_.X_Robot_gripper_target;
       port_->Send(now, move_);
     }
   }

@@ -63,6 +63,8 @@ constexpr BuiltinSpec kBuiltins[] = {
     {B::kForceModeSetGainScaling, "force_mode_set_gain_scaling", 1, {"scaling"}, false},
     {B::kGetInverseKin, "get_inverse_kin", 1, {"x", "qnear", "maxPositionError", "maxOrientationError", "tcp"}, false},
     {B::kGetForwardKin, "get_forward_kin", 0, {"q", "tcp"}, false},
+    {B::kSetTcp, "set_tcp", 1, {"pose"}, false},
+    {B::kGetTcpOffset, "get_tcp_offset", 0, {}, false},
 };
 static_assert(sizeof(kBuiltins) / sizeof(kBuiltins[0]) == static_cast<size_t>(BuiltinId::kCount),
               "one spec per BuiltinId, in order");

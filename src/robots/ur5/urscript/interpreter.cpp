@@ -840,6 +840,17 @@ bool Interpreter::CallBuiltin(Thread& t, int id_int, int argc) {
       result = Value::FloatList(q);
       break;
     }
+    case BuiltinId::kSetTcp: {
+      // set_tcp(pose): the active TCP, a pose in the flange frame (a list is refused, as the
+      // manual's parameter is a pose)
+      const Vec6 tcp = pose_arg(0);
+      for (size_t k = 0; k < 6 && !failed; ++k)
+        if (!std::isfinite(tcp[k])) fail("'pose' item " + std::to_string(k) + " is not finite");
+      if (failed) break;
+      host(machine_.SetTcp(tcp));
+      break;
+    }
+    case BuiltinId::kGetTcpOffset: result = Value::Pose(machine_.TcpOffset()); break;
     case BuiltinId::kCount: fail("internal: bad built-in"); break;
   }
   if (failed) return false;

@@ -58,6 +58,13 @@ class Machine {
   // to qnear; "" with *q set, or the reason there is none ("no solution")
   virtual std::string InverseKin(const Vec6& x, const Vec6& qnear, const Vec6* tcp, Vec6* q) const = 0;
 
+  // set_tcp: makes tcp (a pose in the flange frame: x, y, z [m], rx, ry, rz [rad]) the active
+  // TCP, which the next movel moves on its line and get_actual_tcp_pose, the target TCP pose and
+  // RTDE's actual_TCP_pose report; "" when accepted, or the host's fault text
+  virtual std::string SetTcp(const Vec6& tcp) = 0;
+  // get_tcp_offset: the active TCP (flange frame)
+  virtual Vec6 TcpOffset() const = 0;
+
   // the register file (shared with RTDE); the interpreter checks the address range first
   // (int and float registers 0..47, bool registers 0..127)
   virtual int32_t ReadInputInt(int address) const = 0;
