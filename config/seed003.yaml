@@ -32,6 +32,7 @@ filter:                            # sec. III: "Median mean filtering method" ag
 movel:                             # sec. II.B: every target is sent "with movel command by URScript": movel(p, a, v)
   tool_speed_m_s: 0.25             # not in the seed: URScript movel default v
   tool_accel_m_s2: 1.2             # not in the seed: URScript movel default a
+  tcp: gripper_point               # the movels' TCP (set_tcp): p_g, so eq. 7's gripper point moves on the line; flange: the flange does (the twin before issue 16)
 
 robot:
   model: ur5                       # sec. II.A; the UR5's numbers (DH, joint ranges and speeds) are its robot

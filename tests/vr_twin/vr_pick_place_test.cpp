@@ -18,6 +18,7 @@
 #include "scenario/registry.h"
 #include "scenario/trial.h"
 #include "scenario/twin_driver.h"
+#include "seeds/seed003/vr_teleop.h"
 
 namespace teletwin {
 namespace {
@@ -129,13 +130,14 @@ TEST(UrController, MovelOnTheTwinIsStraightAndWithinSpeedLimits) {
 // a trial of vr_teleop alone, driven by a scripted controller at [0, 1.1, 0.3] (VR frame): engaged
 // at 0.3 s, then keyframes `moves` (YAML list items), for duration_s; `mapping` is vr_teleop's
 std::unique_ptr<Trial> ScriptedTeleopTrial(const std::string& name, double duration_s, const std::string& moves,
-                                           const std::string& mapping) {
+                                           const std::string& mapping, const std::string& movel = "") {
   const std::string yaml = "robot: ur5\nscene: models/scenes/ur5_pick_place_a.xml\nduration_s: " + std::to_string(duration_s) +
                            "\nexpect_termination: duration\noperator:\n  model: scripted\n  keyframes:\n"
                            "    - {t: 0, right_hand: [0, 1.1, 0.3]}\n"
                            "    - {t: 0.3, right_hand: [0, 1.1, 0.3], buttons: [left_menu]}\n"
                            "    - {t: 0.5, right_hand: [0, 1.1, 0.3]}\n" +
-                           moves + "plugins:\n  - type: vr_teleop\n    name: teleop\n    mapping: " + mapping + "\n";
+                           moves + "plugins:\n  - type: vr_teleop\n    name: teleop\n    mapping: " + mapping + "\n" +
+                           (movel.empty() ? "" : "    movel: " + movel + "\n");
   const fs::path dir = fs::path(TELETWIN_TEST_BINARY_DIR) / ("vr_" + name);
   fs::create_directories(dir);
   std::ofstream(dir / (name + ".yaml")) << yaml;
@@ -263,25 +265,69 @@ TEST(VrPickPlaceExperiment, NamesTheSeedsComparisons) {
 // eq. 7 on p_g: turning the controller 20 deg about a horizontal axis turns the gripper about its
 // own point (the tcp 122 mm below the flange): p_g stays, the flange swings by 2 * 0.122 * sin(10 deg)
 TEST(VrTeleop, RotationTurnsTheGripperAboutItsPoint) {
-  auto trial = ScriptedTeleopTrial("pg", 4,
-                                   "    - {t: 2.0, right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}\n"
-                                   "    - {t: 4.0, right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}\n",
-                                   "{alpha: 1}");
-  Trial& t = *trial;
+  // the controller turns 20 deg in place: eq. 7 keeps p_g where it is and turns the gripper
+  // about it, and the flange swings 2 x 0.122 x sin 10 deg = 42 mm. The movels carry p_g as their
+  // TCP (movel.tcp: gripper_point), so the controller keeps p_g on its (zero-length) lines; with
+  // the flange as TCP (movel.tcp: flange, the twin before), each streamed flange line bulges p_g
+  // off its point by r (1 - cos(a / 2)) for a line turning a. A slow turn (1.5 s) streams lines of
+  // a fraction of a degree and both stay within the twin's servo lag; a flick (0.1 s, faster than
+  // the controller's 57.3 deg/s) leaves the robot behind its targets, the lines turn further and
+  // the flange lines put p_g millimetres off
   Pose tcp;
   tcp.setIdentity();
   tcp.translation() = Vec3(0, 0, 0.122);
-  JointState s;
-  t.Twin().Read(0, s);
-  const Pose X0 = vr::UrForwardKinematics(s.q_rad);
-  const TrialResult r = t.Run();
-  ASSERT_EQ(r.outcome.reason, "duration");
-  t.Twin().Read(0, s);
-  const Pose X1 = vr::UrForwardKinematics(s.q_rad);
-  EXPECT_LT(((X1 * tcp).translation() - (X0 * tcp).translation()).norm(), 2e-3);
-  EXPECT_NEAR((X1.translation() - X0.translation()).norm(), 2 * 0.122 * std::sin(DegToRad(10)), 3e-3);
-  // the rotation itself: 20 deg
-  EXPECT_NEAR(Eigen::AngleAxisd(X1.linear() * X0.linear().transpose()).angle(), DegToRad(20), DegToRad(0.5));
+  auto turn = [&](const std::string& name, const std::string& movel, double* path_dev_m, double turn_end_s = 2.0) {
+    auto trial = ScriptedTeleopTrial(name, 4,
+                                     "    - {t: " + std::to_string(turn_end_s) + ", right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}\n"
+                                     "    - {t: 4.0, right_hand: [0, 1.1, 0.3], right_hand_rpy_deg: [0, 0, 20]}\n",
+                                     "{alpha: 1}", movel);
+    Trial& t = *trial;
+    JointState s;
+    t.Twin().Read(0, s);
+    const Pose X0 = vr::UrForwardKinematics(s.q_rad);
+    const TrialResult r = t.Run();
+    ASSERT_EQ(r.outcome.reason, "duration");
+    t.Twin().Read(0, s);
+    const Pose X1 = vr::UrForwardKinematics(s.q_rad);
+    EXPECT_LT(((X1 * tcp).translation() - (X0 * tcp).translation()).norm(), 2e-3);
+    EXPECT_NEAR((X1.translation() - X0.translation()).norm(), 2 * 0.122 * std::sin(DegToRad(10)), 3e-3);
+    // the rotation itself: 20 deg
+    EXPECT_NEAR(Eigen::AngleAxisd(X1.linear() * X0.linear().transpose()).angle(), DegToRad(20), DegToRad(0.5));
+    // the measured p_g every robot cycle while engaged: its largest distance from where it started
+    const VrTeleop* teleop = nullptr;
+    for (Plugin* p : t.Plugins())
+      if (auto* v = dynamic_cast<const VrTeleop*>(p)) teleop = v;
+    ASSERT_NE(teleop, nullptr);
+    ASSERT_GT(teleop->GripperPath().size(), 300u);
+    *path_dev_m = 0;
+    // from the start of the turn (t = 0.5 s: the settling after the engage at 0.3 s is not the turn's)
+    const auto& path = teleop->GripperPath();
+    const auto& times = teleop->PathTimes();
+    size_t k0 = 0;
+    while (k0 < times.size() && times[k0] < 0.5) ++k0;
+    ASSERT_LT(k0 + 300, path.size());
+    for (size_t k = k0; k < path.size(); ++k) {
+      const double d = (path[k] - path[k0]).norm();
+      *path_dev_m = std::max(*path_dev_m, d);
+    }
+  };
+  double tcp_dev = 0, flange_dev = 0;
+  turn("pg", "", &tcp_dev);
+  turn("pg_flange", "{tcp: flange}", &flange_dev);
+  double fast_tcp = 0, fast_flange = 0;
+  turn("pg_fast", "", &fast_tcp, 0.6);
+  turn("pg_fast_flange", "{tcp: flange}", &fast_flange, 0.6);
+  // measured (docs/SEED003.md): slow 0.084 / 0.063 mm, flick 0.076 / 1.74 mm (p_g as TCP / flange)
+  constexpr double kServoLag_m = 0.2e-3;  // the twin's joint servos lag the setpoints by ~0.1 mm here
+  EXPECT_LT(tcp_dev, kServoLag_m);
+  EXPECT_LT(flange_dev, kServoLag_m);
+  EXPECT_LT(fast_tcp, kServoLag_m);
+  EXPECT_GT(fast_flange, 1e-3);
+  std::ostringstream figures;
+  figures.precision(3);
+  figures << "p_g off its point, slow turn: " << tcp_dev << " m with p_g as TCP, " << flange_dev
+          << " m as flange lines; flick: " << fast_tcp << " m, " << fast_flange << " m";
+  RecordProperty("pg_deviation", figures.str());
 }
 
 }  // namespace

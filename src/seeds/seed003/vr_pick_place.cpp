@@ -22,7 +22,7 @@ namespace {
 // config/seed003.yaml (the defaults: the seed's table) and from a scenario's vr_teleop entry (its
 // overrides), so each parameter has one key and one spelling:
 //   mapping: {alpha, scale_rotation, orientation_mode, R_hr (3 rows of 3)}, filter: {window, trim},
-//   movel: {tool_speed_m_s, tool_accel_m_s2}, gripper_trigger: {close_threshold, open_threshold}
+//   movel: {tool_speed_m_s, tool_accel_m_s2, tcp}, gripper_trigger: {close_threshold, open_threshold}
 // The descriptive keys of the file that only document the seed are consumed by name.
 void ReadTeleopParams(YamlMap& root, VrTeleopConfig& c) {
   auto consume = [](YamlMap& m, std::initializer_list<const char*> keys) {
@@ -58,6 +58,9 @@ void ReadTeleopParams(YamlMap& root, VrTeleopConfig& c) {
   if (auto mv = root.Map("movel")) {
     mv->Number("tool_speed_m_s", c.tool_speed_m_s, 1e-3, 3);
     mv->Number("tool_accel_m_s2", c.tool_accel_m_s2, 1e-3, 30);
+    std::string tcp = c.movel_tcp_at_gripper ? "gripper_point" : "flange";
+    mv->Choice("tcp", tcp, {"gripper_point", "flange"});
+    c.movel_tcp_at_gripper = tcp == "gripper_point";
     mv->Finish();
   }
 }

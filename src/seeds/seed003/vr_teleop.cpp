@@ -17,8 +17,8 @@ VrTeleop::VrTeleop(std::string name, VrTeleopConfig config, OperatorDevice* devi
     throw std::invalid_argument("VrTeleopConfig.gripper_point_m = " + std::to_string(config_.gripper_point_m) + ": must be in [0, 1] m");
   X_FlangeGripper_.translation() = Vec3(0, 0, config_.gripper_point_m);
   // the movels' TCP is p_g (set_tcp(p[0, 0, gripper_point_m, 0, 0, 0])): the controller moves the
-  // gripper point of eq. 7 on the line, not the flange
-  move.X_FlangeTcp = X_FlangeGripper_;
+  // gripper point of eq. 7 on the line, not the flange (movel.tcp: flange keeps the flange's line)
+  if (config_.movel_tcp_at_gripper) move.X_FlangeTcp = X_FlangeGripper_;
   hand_path_.reserve(config_.path_capacity);
   gripper_path_.reserve(config_.path_capacity);
   path_t_.reserve(config_.path_capacity);
@@ -72,7 +72,9 @@ PluginStatus VrTeleop::Update(TickContext& ctx) {
       }
     }
     if (cmd_.engaged) {
-      std::get<LinearMove>(move_).X_BaseTcp = cmd_.X_Robot_gripper_target;
+      std::get<LinearMove>(move_).X_BaseTcp = config_.movel_tcp_at_gripper
+                                                  ? cmd_.X_Robot_gripper_target
+                                                  : cmd_.X_Robot_gripper_target * X_FlangeGripper_.inverse();
       port_->Send(now, move_);
     }
   }

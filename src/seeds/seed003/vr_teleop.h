@@ -8,8 +8,10 @@
 // cycle, behind the link, as a real UR controller would); open/close the gripper on the trigger.
 // Eq. 7 acts on the gripper point p_g (section II.B: "position of the gripper"), gripper_point_m
 // along the flange z axis (the tcp between the finger pads): the measured p_g is the flange pose
-// of the reported joints times that offset, and the flange target sent to movel is the mapped
-// gripper target times its inverse. While engaged it records the mapped (filtered) hand path and
+// of the reported joints times that offset, and each movel carries p_g as its TCP (a UR program's
+// set_tcp) with the mapped gripper target as the TCP's target, so the controller moves p_g on the
+// line (movel.tcp: flange sends the flange target X_Rg_target X_flange_gripper^-1 with the flange
+// as TCP instead, as before issue 16). While engaged it records the mapped (filtered) hand path and
 // the measured gripper path; the tracking error is the distance between the two at the same
 // instant, every robot cycle (RMS and max), as in the seed's Figs. 4-6.
 
@@ -33,6 +35,7 @@ struct VrTeleopConfig {
   double tool_accel_m_s2 = 1.2;          // a of each movel (URScript default)
   vr::UrDh dh{};                         // the arm's kinematics, for the flange pose of the reported joints
   double gripper_point_m = 0.122;         // p_g of eq. 7: the gripper point along flange z [m] (config/seed003.yaml)
+  bool movel_tcp_at_gripper = true;      // movel.tcp: gripper_point (the movels' TCP is p_g) or flange
   double gripper_open_m = 0.0425;        // finger target when open [m]; 0 is closed
   size_t path_capacity = 0;              // recorded samples (reserved at construction)
 };
