@@ -4,14 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <thread>
 
 #include "common/ideal_robot.h"
+#include "core/byte_io.h"
 #include "core/realtime_pacer.h"
 #include "net/socket.h"
 #include "robots/arm.h"
 #include "robots/ur5/ur_emulator.h"
+#include "robots/ur5/ur_pose.h"
 #include "robots/ur5/ur_rtde_driver.h"
 #include "robots/ur5/ur_services.h"
 
@@ -338,6 +342,124 @@ TEST(UrEmulator, AHalfProgramAndADisconnectLeaveTheControllerServing) {
   while (served.emulator->Registers().out_int[30] != 7 && MonotonicNow() < deadline) SleepUntil(MonotonicNow() + 0.01);
   EXPECT_EQ(served.emulator->Registers().out_int[30], 7);
   EXPECT_EQ(served.emulator->ProgramsStarted(), 1);
+}
+
+}  // namespace
+}  // namespace teletwin::ur
+
+namespace teletwin::ur {
+namespace {
+
+double DistanceToSegmentM(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double s = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + s * ab)).norm();
+}
+
+// the newest actual_TCP_pose and target_TCP_pose an RTDE client (protocol 2, 125 Hz) reads
+bool ReadTcpPoses(uint16_t port, std::array<double, 6>* actual, std::array<double, 6>* target) {
+  std::string err;
+  auto s = net::TcpStream::Connect({"127.0.0.1", port}, 2, &err);
+  if (!s) return false;
+  std::string v2;
+  ByteWriter(v2).U16(2);
+  std::string setup;
+  ByteWriter w(setup);
+  w.F64(125);
+  w.Bytes("actual_TCP_pose,target_TCP_pose");
+  s->WriteAll(EncodePacket(rtde_cmd::kRequestProtocolVersion, v2) + EncodePacket(rtde_cmd::kSetupOutputs, setup) +
+                  EncodePacket(rtde_cmd::kStart, ""),
+              1);
+  RtdeStream in;
+  int data = 0;
+  const double deadline = MonotonicNow() + kBoundS;
+  while (data < 3 && MonotonicNow() < deadline) {  // the third package: taken after this test's pause
+    std::string buf;
+    s->WaitReadable(0.05);
+    s->ReadSome(buf);
+    in.Feed(buf);
+    RtdePacket p;
+    std::string why;
+    while (in.Next(&p, &why) == RtdeStream::Result::kPacket) {
+      if (p.command != rtde_cmd::kDataPackage) continue;
+      std::string_view body(p.payload);
+      body.remove_prefix(1);  // the recipe id
+      RtdeValue a, b;
+      if (!Unpack(RtdeType::kVector6d, body, &a) || !Unpack(RtdeType::kVector6d, body, &b)) return false;
+      *actual = a.v;
+      *target = b.v;
+      ++data;
+    }
+  }
+  return data >= 3;
+}
+
+TEST(UrRtdeDriver, LineMovesSetTheTcpAndTheControllerMovesItOnTheLine) {
+  // a LinearMove with seed 003's gripper point as TCP: the driver's program calls set_tcp before
+  // the movel, the served controller moves the TCP on the line (the flange swings off its chord),
+  // and get_actual_tcp_pose, RTDE's actual_TCP_pose and target_TCP_pose report the TCP
+  Served served;
+  EventLog events;
+  UrRtdeDriver d(ArmById("ur5"), served.DriverConfig(), &events);
+  ASSERT_EQ(d.Configure(), PortStatus::kOk) << d.LastError();
+  double t = 0;
+  ASSERT_EQ(d.Activate(t), PortStatus::kOk);
+  const Arm& arm = ArmById("ur5");
+  Pose tool = Pose::Identity();
+  tool.translation() = Vec3(0, 0, 0.122);
+  const Pose X0 = arm.kinematics->Fk(d.State().q_rad) * tool;
+  LinearMove move;
+  move.X_FlangeTcp = tool;
+  move.X_BaseTcp = X0;
+  move.X_BaseTcp.translation() += Vec3(0.05, 0, 0);
+  move.X_BaseTcp.linear() = Eigen::AngleAxisd(DegToRad(40), X0.linear().col(0)).toRotationMatrix() * X0.linear();
+  const Vec3 a = X0.translation(), b = move.X_BaseTcp.translation();
+  const Pose F0 = arm.kinematics->Fk(d.State().q_rad);
+  const Pose F1 = move.X_BaseTcp * tool.inverse();
+  bool sent = false;
+  double tcp_dev = 0, flange_dev = 0;
+  Cycles(d, t, 250, [&](double now) {
+    if (!sent) {
+      EXPECT_EQ(d.Send(now, move), PortStatus::kOk);
+    }
+    sent = true;
+    const Pose F = arm.kinematics->Fk(d.State().q_rad);
+    tcp_dev = std::max(tcp_dev, DistanceToSegmentM((F * tool).translation(), a, b));
+    flange_dev = std::max(flange_dev, DistanceToSegmentM(F.translation(), F0.translation(), F1.translation()));
+  });
+  const Pose X1 = arm.kinematics->Fk(d.State().q_rad) * tool;
+  EXPECT_LT((X1.translation() - b).norm(), 1e-6) << "the TCP arrived";
+  EXPECT_LT(tcp_dev, 1e-9) << "the TCP on its line (the ideal robot follows the setpoints exactly)";
+  EXPECT_GT(flange_dev, 5e-3) << "the flange is not on its chord: the line is the TCP's";
+  // a second line with the same TCP sets nothing; a new TCP is set once
+  std::map<std::string, double> metrics;
+  d.ReportMetrics(metrics);
+  EXPECT_EQ(metrics["robot.tcp_changes"], 1);
+  LinearMove back = move;
+  back.X_BaseTcp = X0;
+  Cycles(d, t, 1, [&](double now) { EXPECT_EQ(d.Send(now, back), PortStatus::kOk); });
+  d.ReportMetrics(metrics);
+  EXPECT_EQ(metrics["robot.tcp_changes"], 1);
+  // what the controller reports, at rest: pause its thread to read its Machine state
+  Cycles(d, t, 150, nullptr);
+  std::array<double, 6> rtde_actual{}, rtde_target{};
+  ASSERT_TRUE(ReadTcpPoses(served.ports["rtde"], &rtde_actual, &rtde_target));
+  served.paused = true;
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const Pose X_back = arm.kinematics->Fk(served.controller.State().q_rad) * tool;
+  EXPECT_LT((X_back.translation() - X0.translation()).norm(), 1e-6);
+  const std::array<double, 6> want = UrPoseVector(X_back);
+  const urscript::Vec6 script_actual = served.emulator->ActualTcpPose(), offset = served.emulator->TcpOffset();
+  for (size_t k = 0; k < 6; ++k) {
+    EXPECT_NEAR(script_actual[k], want[k], 1e-12) << "get_actual_tcp_pose " << k;
+    EXPECT_NEAR(rtde_actual[k], want[k], 1e-6) << "actual_TCP_pose " << k;
+    EXPECT_NEAR(rtde_target[k], want[k], 1e-6) << "target_TCP_pose " << k;
+  }
+  EXPECT_NEAR(offset[2], 0.122, 1e-15) << "get_tcp_offset";
+  EXPECT_EQ(offset[0], 0.0);
+  EXPECT_EQ(offset[3], 0.0);
+  served.paused = false;
+  EXPECT_EQ(d.Deactivate(t), PortStatus::kOk);
 }
 
 }  // namespace

@@ -809,6 +809,51 @@ TEST(UrscriptMotion, KinematicsThroughTheHost) {
   EXPECT_EQ(r.m.last_qnear[3], 9.0);
 }
 
+TEST(UrscriptMotion, SetTcpReachesTheHostBeforeTheMovelAndTakesNoTime) {
+  Session r;
+  r.m.actual_q = {0.5, 0, 0, 0, 0, 0};
+  r.m.motion_cycles = 2;
+  ASSERT_TRUE(r.Start("set_tcp(p[0.25, 0, 0.122, 0, 0, 0.5])\n"
+                      "x = get_tcp_offset()\n"
+                      "write_output_float_register(0, x[2])\n"
+                      "write_output_float_register(1, get_forward_kin()[0])\n"
+                      "movel(p[0.4, 0.1, 0.3, 0, 3.14, 0], a=0.5, v=0.1)\n"
+                      "set_tcp(pose=p[0, 0, 0, 0, 0, 0])\n"
+                      "write_output_float_register(2, get_forward_kin()[0])\n"));
+  r.Go();
+  ASSERT_EQ(r.in.RunStatus(), Status::kFinished) << r.in.ErrorText();
+  ASSERT_EQ(r.m.calls.size(), 3u);
+  EXPECT_EQ(r.m.calls[0].kind, "set_tcp");
+  const Vec6 tcp{0.25, 0, 0.122, 0, 0, 0.5};
+  EXPECT_EQ(r.m.calls[0].target, tcp);
+  EXPECT_EQ(r.m.calls[1].kind, "movel");
+  EXPECT_EQ(r.m.calls[0].tick, r.m.calls[1].tick) << "set_tcp consumes no time";
+  EXPECT_EQ(r.m.calls[2].kind, "set_tcp");
+  EXPECT_EQ(r.m.calls[2].tick, r.m.calls[1].tick + 2) << "after the movel arrived";
+  EXPECT_EQ(r.m.out_double[0], 0.122);       // get_tcp_offset: the active TCP
+  EXPECT_EQ(r.m.out_double[1], 0.5 + 0.25);  // get_forward_kin with the active TCP
+  EXPECT_EQ(r.m.out_double[2], 0.5);         // after set_tcp(p[0, ...]): the flange
+  // a secondary program may set the TCP (no time consumed)
+  Session sec;
+  ASSERT_TRUE(sec.Start("sec tool():\n  set_tcp(p[0, 0, 0.1, 0, 0, 0])\nend\n")) << sec.in.ErrorText();
+  sec.Go();
+  EXPECT_EQ(sec.in.RunStatus(), Status::kFinished) << sec.in.ErrorText();
+  EXPECT_EQ(sec.m.active_tcp[2], 0.1);
+}
+
+TEST(UrscriptErrors, SetTcpTakesAPose) {
+  Session list;
+  ASSERT_TRUE(list.Start("textmsg(1)\nset_tcp([0, 0, 0.1, 0, 0, 0])\n"));
+  list.Go();
+  EXPECT_EQ(list.in.RunStatus(), Status::kError);
+  EXPECT_NE(list.in.ErrorText().find("line 2"), std::string::npos) << list.in.ErrorText();
+  EXPECT_NE(list.in.ErrorText().find("'pose' must be a pose, got list"), std::string::npos) << list.in.ErrorText();
+  EXPECT_TRUE(list.m.calls.empty());
+  Session none;
+  EXPECT_FALSE(none.Start("set_tcp()\n"));
+  EXPECT_NE(none.in.ErrorText().find("pose"), std::string::npos) << none.in.ErrorText();
+}
+
 TEST(UrscriptMotion, UnknownCallsAreListedAtCompileTime) {
   CompileError err;
   auto prog = Program::Compile("textmsg(1)\nif False:\n  force_mode(1)\nend\nsocket_open(\"1.2.3.4\", 50002)\n", &err);
