@@ -97,6 +97,13 @@ TEST(VrPickPlace, BadKeysAreNamed) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("alpha"), std::string::npos) << e.what();
   }
+  try {
+    RunScenario("scenarios/vr_pick_place_a.yaml", {"plugins.0.movel.tcp=wrist"});
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("movel.tcp"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("wrist"), std::string::npos) << e.what();
+  }
 }
 
 // movel through the MuJoCo twin: straight flange line, joint speeds under the limit

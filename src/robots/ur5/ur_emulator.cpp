@@ -550,7 +550,9 @@ Pose UrEmulator::TcpPoseOf(const VecX& q) const {
 std::string UrEmulator::SetTcp(const urscript::Vec6& tcp) {
   for (size_t k = 0; k < 6; ++k)
     if (!std::isfinite(tcp[k])) return "set_tcp: item " + std::to_string(k) + " is not a finite number";
-  X_FlangeTcp_ = PoseFromUrVector(tcp);
+  const Pose X = PoseFromUrVector(tcp);
+  if (X.matrix() == X_FlangeTcp_.matrix()) return "";
+  X_FlangeTcp_ = X;
   std::ostringstream m;
   m << "set_tcp: p[" << tcp[0] << ", " << tcp[1] << ", " << tcp[2] << ", " << tcp[3] << ", " << tcp[4] << ", " << tcp[5] << "]";
   Log(m.str());
