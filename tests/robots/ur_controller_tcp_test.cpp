@@ -57,6 +57,17 @@ Pose GripperTcp() {
 
 Pose TcpAt(const VecX& q, const Pose& X_FlangeTcp) { return vr::UrForwardKinematics(q) * X_FlangeTcp; }
 
+// the controller emulation in front of an ideal robot (it is where its last setpoint says) at q0
+struct ControllerOnIdealRobot {
+  IdealRobot robot{"ur5"};
+  UrController c;
+  ControllerOnIdealRobot(const VecX& q0, EventLog* events) : c(&robot, Ur5ControllerDefaults(kCycle_s), events) {
+    robot.Send(0, JointServo{q0});
+    c.Activate(0);
+  }
+  Pose Tcp(const Pose& X_FlangeTcp) const { return TcpAt(robot.State().q_rad, X_FlangeTcp); }
+};
+
 // one movel to rest through the controller in front of an ideal robot; the TCP X_FlangeTcp's
 // path (FK of every joint setpoint times the TCP) and the flange path
 struct MoveRun {
@@ -67,10 +78,9 @@ struct MoveRun {
 };
 
 MoveRun RunMoveL(const VecX& q0, const LinearMove& move, const Pose& X_FlangeTcp_measured) {
-  IdealRobot robot("ur5");
-  robot.Send(0, JointServo{q0});
-  UrController c(&robot, Ur5ControllerDefaults(kCycle_s), nullptr);
-  c.Activate(0);
+  ControllerOnIdealRobot arm(q0, nullptr);
+  const IdealRobot& robot = arm.robot;
+  UrController& c = arm.c;
   MoveRun run;
   double t = 0;
   run.sent = c.Send(t, move);
@@ -218,10 +228,8 @@ TEST(UrControllerTcp, StreamedTargetsMoveTheTcpOnTheirLine) {
     return X;
   };
   auto run_stream = [&](bool with_tcp) {
-    IdealRobot robot("ur5");
-    robot.Send(0, JointServo{q0});
-    UrController c(&robot, Ur5ControllerDefaults(kCycle_s), nullptr);
-    c.Activate(0);
+    ControllerOnIdealRobot arm(q0, nullptr);
+    UrController& c = arm.c;
     LinearMove m;
     m.stream = true;
     m.speed_m_s = 0.25;
@@ -233,9 +241,9 @@ TEST(UrControllerTcp, StreamedTargetsMoveTheTcpOnTheirLine) {
       m.X_BaseTcp = with_tcp ? X : X * tool.inverse();
       EXPECT_EQ(c.Send(t, m), PortStatus::kOk);
       c.Cycle(t);
-      worst = std::max(worst, DistanceToSegment(TcpAt(robot.State().q_rad, tool).translation(), a, b));
+      worst = std::max(worst, DistanceToSegment(arm.Tcp(tool).translation(), a, b));
     }
-    const Pose end = TcpAt(robot.State().q_rad, tool);
+    const Pose end = arm.Tcp(tool);
     EXPECT_LT((end.translation() - b).norm(), 1e-6) << "the stream ends on its last target";
     EXPECT_LT(c.MaxCommandedSpeedRatio(), 1.0);
     return worst;
@@ -253,11 +261,9 @@ TEST(UrControllerTcp, HoldStopsTheTcpAndAnUnreachableTargetIsRefused) {
   const VecX q0 = StartJoints();
   const Pose tool = GripperTcp();
   const Pose X0 = TcpAt(q0, tool);
-  IdealRobot robot("ur5");
-  robot.Send(0, JointServo{q0});
   EventLog events;
-  UrController c(&robot, Ur5ControllerDefaults(kCycle_s), &events);
-  c.Activate(0);
+  ControllerOnIdealRobot arm(q0, &events);
+  UrController& c = arm.c;
   LinearMove move;
   move.X_FlangeTcp = tool;
   move.X_BaseTcp = X0;
@@ -268,10 +274,10 @@ TEST(UrControllerTcp, HoldStopsTheTcpAndAnUnreachableTargetIsRefused) {
   for (int k = 0; k < 40; ++k) c.Cycle(t += kCycle_s);
   EXPECT_TRUE(c.Tcp().isApprox(tool, 0)) << "the move's TCP is the active one";
   // a hold brakes the TCP where it is: within one cycle's travel at v, still on the line
-  const Pose at_hold = TcpAt(robot.State().q_rad, tool);
+  const Pose at_hold = arm.Tcp(tool);
   ASSERT_EQ(c.Send(t, Hold{}), PortStatus::kOk);
   for (int k = 0; k < 20; ++k) c.Cycle(t += kCycle_s);
-  const Pose held = TcpAt(robot.State().q_rad, tool);
+  const Pose held = arm.Tcp(tool);
   EXPECT_LT((held.translation() - at_hold.translation()).norm(), 1e-12);
   EXPECT_LT(DistanceToSegment(held.translation(), X0.translation(), move.X_BaseTcp.translation()), kOnLine_m);
   EXPECT_EQ(c.Last().status, vr::MovelStatus::kArrived);
@@ -281,7 +287,7 @@ TEST(UrControllerTcp, HoldStopsTheTcpAndAnUnreachableTargetIsRefused) {
   EXPECT_EQ(c.Send(t, far), PortStatus::kRefusedInvalid);
   ASSERT_EQ(events.Count("command_refused"), 1u);
   for (int k = 0; k < 10; ++k) c.Cycle(t += kCycle_s);
-  EXPECT_LT((TcpAt(robot.State().q_rad, tool).translation() - held.translation()).norm(), 1e-12);
+  EXPECT_LT((arm.Tcp(tool).translation() - held.translation()).norm(), 1e-12);
   // a TCP that is not finite is refused
   LinearMove bad = move;
   bad.X_FlangeTcp.translation().x() = std::nan("");
