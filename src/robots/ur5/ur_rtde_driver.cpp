@@ -45,7 +45,7 @@ std::string Num(double x) {
 }  // namespace
 
 // teletwin's control program (docs/UR.md): a command word, a sequence number and a target in the
-// input registers 24-31, one package per driver cycle; the robot stops when the sequence number
+// input registers 24-37, one package per driver cycle; the robot stops when the sequence number
 // stands still for longer than the link timeout; a movel whose TCP id (int 27) is new sets the TCP
 // from doubles 32..37 first (set_tcp). ${P}: the driver cycle, ${T}: the link timeout,
 // ${A}: stopj's deceleration, ${Q}: the six target registers as a list, ${C}: the TCP registers
@@ -296,7 +296,7 @@ PortStatus UrRtdeDriver::Configure() {
     input_recipe_ = r.U8();
     std::string types(r.Rest());
     if (input_recipe_ == 0 || types.find("IN_USE") != std::string::npos || types.find("NOT_FOUND") != std::string::npos)
-      return Fail(-1, "rtde: the controller refused the input recipe (registers 24-31 taken by another client?): " + types);
+      return Fail(-1, "rtde: the controller refused the input recipe (registers 24-37 taken by another client?): " + types);
   }
   if (!Request(rtde_cmd::kStart, "", &p, &err)) return Fail(-1, err);
   if (p.payload.empty() || p.payload[0] != 1) return Fail(-1, "rtde: the controller refused to start");

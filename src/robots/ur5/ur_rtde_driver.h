@@ -2,11 +2,12 @@
 // The Universal Robots driver (`robot.driver: ur_rtde`): teletwin commanding a real UR controller
 // (or `teletwin serve ur5`) the way RTDE client libraries do. Configure connects the dashboard
 // (29999: the robot must be RUNNING), RTDE (30004: protocol 2, falling back to 1; an output recipe
-// at the robot cycle's rate and an input recipe on registers 24-31, the ones left to such
+// at the robot cycle's rate and an input recipe on registers 24-37, of the 24-47 left to such
 // clients), uploads teletwin's control program on the secondary interface (30002) and waits for
 // its ready flag, and activates the Robotiq gripper (63352) when there is one. Every cycle Write
 // sends one input package: a command word (servoj, movej, movel, stop, end), a sequence number
-// the program watches, and the target; Read takes the newest output package. The program on the
+// the program watches, the target, and a line move's TCP (the program calls set_tcp before a
+// movel whose TCP is new); Read takes the newest output package. The program on the
 // controller stops the robot (stopj) when the sequence number stands still for longer than the
 // link timeout; the driver faults when no state arrived for that long. Ranges and speed limits
 // are checked before anything is sent. Every byte is recorded (net/packet_log.h) and a recording
