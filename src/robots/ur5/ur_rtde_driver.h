@@ -2,11 +2,12 @@
 // The Universal Robots driver (`robot.driver: ur_rtde`): teletwin commanding a real UR controller
 // (or `teletwin serve ur5`) the way RTDE client libraries do. Configure connects the dashboard
 // (29999: the robot must be RUNNING), RTDE (30004: protocol 2, falling back to 1; an output recipe
-// at the robot cycle's rate and an input recipe on registers 24-31, the ones left to such
+// at the robot cycle's rate and an input recipe on registers 24-37, of the 24-47 left to such
 // clients), uploads teletwin's control program on the secondary interface (30002) and waits for
 // its ready flag, and activates the Robotiq gripper (63352) when there is one. Every cycle Write
 // sends one input package: a command word (servoj, movej, movel, stop, end), a sequence number
-// the program watches, and the target; Read takes the newest output package. The program on the
+// the program watches, the target, and a line move's TCP (the program calls set_tcp before a
+// movel whose TCP is new); Read takes the newest output package. The program on the
 // controller stops the robot (stopj) when the sequence number stands still for longer than the
 // link timeout; the driver faults when no state arrived for that long. Ranges and speed limits
 // are checked before anything is sent. Every byte is recorded (net/packet_log.h) and a recording
@@ -41,8 +42,9 @@ struct UrRtdeDriverConfig {
 };
 
 // the registers the control program uses (docs/UR.md)
-inline constexpr int kRegCommand = 24, kRegSequence = 25, kRegTarget = 26;  // input ints
+inline constexpr int kRegCommand = 24, kRegSequence = 25, kRegTarget = 26, kRegTcpId = 27;  // input ints
 inline constexpr int kRegValues = 24;                                      // input doubles 24..31
+inline constexpr int kRegTcp = 32;                                         // input doubles 32..37: the TCP
 inline constexpr int kRegStatus = 24, kRegEcho = 25;                       // output ints
 // command words
 enum class UrCommandWord : int { kIdle = 0, kServoJ = 1, kMoveJ = 2, kMoveL = 3, kStop = 4, kEnd = 5 };
@@ -102,6 +104,12 @@ class UrRtdeDriver final : public RecordingDriver {
   int32_t sequence_ = 0, target_id_ = 0;
   VecX last_q_cmd_;
   bool have_q_cmd_ = false;
+  // the TCP of line moves: the program calls set_tcp with doubles 32..37 before a movel whose TCP
+  // id (int 27) it has not set yet; a new id whenever a LinearMove's TCP differs from the last
+  std::array<double, 6> tcp_values_{};
+  int32_t tcp_id_ = 0;
+  Pose last_tcp_ = Pose::Identity();
+  long tcp_changes_ = 0;
   std::optional<double> gripper_target_;
   // metrics
   long packages_in_ = 0, packages_out_ = 0, refused_ = 0, messages_ = 0, protective_stops_ = 0;
