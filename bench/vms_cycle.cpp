@@ -145,18 +145,29 @@ class RatioReporter : public benchmark::ConsoleReporter {
         if (auto it = r.counters.find("realtime_factor"); it != r.counters.end()) rtf_[r.benchmark_name()] = it->second;
       }
   }
+  // the ratios of whatever ran (a --benchmark_filter may leave out the baseline or a plugin)
   void Print() const {
-    const double step = t_.at("mj_step/rv2a_positioning");
-    std::printf("\nper robot cycle (7.1 ms = %d mj_steps of %.2f us):\n", kTicksPerCycle, step);
-    for (const char* n : {"plugins_per_cycle/vms+monitor", "plugins_per_cycle/jog+monitor"}) {
-      const double t = t_.at(n);
-      std::printf("  %-32s %8.2f us = %.2f mj_step (goal < 1), %.1f %% of the cycle's physics\n", n, t, t / step,
-                  100 * t / (kTicksPerCycle * step));
+    const auto base = t_.find("mj_step/rv2a_positioning");
+    if (base == t_.end()) {
+      std::printf("\nno ratios: the baseline mj_step/rv2a_positioning did not run\n");
+    } else {
+      PrintRatios(base->second);
     }
     for (const auto& [n, f] : rtf_) std::printf("  %-32s real-time factor %.1f\n", n.c_str(), f);
   }
 
  private:
+  void PrintRatios(double step) const {
+    std::printf("\nper robot cycle (7.1 ms = %d mj_steps of %.2f us):\n", kTicksPerCycle, step);
+    for (const char* n : {"plugins_per_cycle/vms+monitor", "plugins_per_cycle/jog+monitor"}) {
+      const auto it = t_.find(n);
+      if (it == t_.end()) continue;
+      const double t = it->second;
+      std::printf("  %-32s %8.2f us = %.2f mj_step (goal < 1), %.1f %% of the cycle's physics\n", n, t, t / step,
+                  100 * t / (kTicksPerCycle * step));
+    }
+  }
+
   std::map<std::string, double> t_, rtf_;
 };
 
