@@ -20,7 +20,6 @@
 namespace teletwin {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kGripperPoint_m = 0.122;  // seed 003's p_g along flange z (config/seed003.yaml)
 // the closed-form IK round trip is ~1e-14 m (docs/SEED003.md, "UR5 IK branches"); a TCP that is
 // "on the line" is within this of it, far below any deviation the flange line produces
@@ -121,7 +120,7 @@ TEST(UrControllerTcp, PureRotationAboutTheTcpKeepsItStillWhileTheFlangeSweepsIts
   const VecX q0 = StartJoints();
   const Pose tool = GripperTcp();
   const Pose X0 = TcpAt(q0, tool);
-  const double theta = 40.0 * kPi / 180.0;
+  const double theta = 40.0 * std::numbers::pi / 180.0;
   LinearMove move;
   move.X_BaseTcp = X0;
   const Vec3 axis = X0.linear().col(0);
@@ -218,7 +217,7 @@ TEST(UrControllerTcp, StreamedTargetsMoveTheTcpOnTheirLine) {
   const Pose tool = GripperTcp();
   const Pose X0 = TcpAt(q0, tool);
   const Vec3 dir = Vec3(0.6, -0.3, 0.2).normalized();
-  const double travel_m = 0.2, turn_rad = kPi / 4;
+  const double travel_m = 0.2, turn_rad = std::numbers::pi / 4;
   const int steps = 125;  // 1 s of 8 ms cycles
   auto target_at = [&](int k) {
     const double f = std::min(1.0, static_cast<double>(k) / steps);
@@ -301,9 +300,9 @@ class TraceInner final : public RobotPort {
   TraceInner() {
     info_.id = "ur5";
     info_.joint_names = {"a", "b", "c", "d", "e", "f"};
-    info_.limits.lower_rad = VecX::Constant(6, -2 * kPi);
-    info_.limits.upper_rad = VecX::Constant(6, 2 * kPi);
-    info_.limits.max_speed_rad_s = VecX::Constant(6, kPi);
+    info_.limits.lower_rad = VecX::Constant(6, -2 * std::numbers::pi);
+    info_.limits.upper_rad = VecX::Constant(6, 2 * std::numbers::pi);
+    info_.limits.max_speed_rad_s = VecX::Constant(6, std::numbers::pi);
     info_.limits.max_accel_rad_s2 = VecX::Constant(6, 15.7);
     s_.q_rad = StartJoints();
     s_.qd_rad = VecX::Zero(6);
