@@ -331,14 +331,36 @@ std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::st
     staged.push_back(std::make_unique<AtomicFile>((fs::path(dir) / name).string()));
     staged.back()->Write(it->second);
   }
-  // renamed in order, result.json last: a result.json always points at a complete log, and the
-  // files of an earlier run that this one does not write go before the new result appears
-  for (size_t i = 0; i + 1 < staged.size(); ++i) staged[i]->Commit();
+  // the earlier run's result.json goes first: from here until the new one is renamed in, the
+  // folder holds no result, never a result beside another run's files. A result.json that is not
+  // a file (a folder, a socket) or cannot be removed stops the run here, with the folder as it was.
+  const fs::path result = fs::path(dir) / "result.json";
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(result, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_regular_file(st) && !fs::is_symlink(st))
+      throw std::runtime_error("cannot replace '" + result.string() + "': it is not a file; nothing in '" + dir +
+                               "' was changed");
+    if (!fs::remove(result, ec) || ec)
+      throw std::runtime_error("cannot remove the earlier run's '" + result.string() + "': " + ec.message() +
+                               "; nothing in '" + dir + "' was changed");
+  }
+  // the files of an earlier run that this one does not write, then the new files, result.json last:
+  // a failure on the way leaves no result.json (the run has no result), never a mix under one
   for (const char* name : kRunFiles)
     if (!files.count(name)) {
-      std::error_code ec;
-      fs::remove(fs::path(dir) / name, ec);
+      const fs::path stale = fs::path(dir) / name;
+      if (fs::remove(stale, ec); ec)
+        throw std::runtime_error("cannot remove the earlier run's '" + stale.string() + "': " + ec.message() +
+                                 "; the folder holds no result.json now");
     }
+  for (size_t i = 0; i + 1 < staged.size(); ++i) {
+    try {
+      staged[i]->Commit();
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string(e.what()) + "; the folder '" + dir + "' holds no result.json now");
+    }
+  }
   staged.back()->Commit();
   return (fs::path(dir) / "result.json").string();
 }

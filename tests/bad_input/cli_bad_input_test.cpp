@@ -204,6 +204,44 @@ TEST(CliBadInput, StillThatTheTrialNeverReachesIsRecordedAsTheFailure) {
   EXPECT_FALSE(fs::exists(d / "late.png"));
 }
 
+TEST(CliBadInput, RerunWhoseResultCannotBeReplacedLeavesTheEarlierRunAsItWas) {
+  // the earlier run's result.json has become a folder holding a file: the second run (another
+  // duration, so another trajectory) fails at its end and changes nothing in the folder
+  const fs::path d = TestDir();
+  const fs::path out = d / "out";
+  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string());
+  ASSERT_EQ(o.code, 0) << o.text;
+  const std::string first_log = ReadFile(out / "trajectory.csv");
+  fs::remove(out / "result.json");
+  WriteText(out / "result.json" / "keep.txt", "user's file\n");
+  o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --set duration_s=3");
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "cannot replace '" + (out / "result.json").string() + "': it is not a file; nothing in '" + out.string() +
+                         "' was changed");
+  EXPECT_EQ(ReadFile(out / "trajectory.csv"), first_log);
+  EXPECT_EQ(Files(out), (std::vector<std::string>{"result.json/keep.txt", "trajectory.csv"}));
+}
+
+TEST(CliBadInput, RerunThatFailsBeforeItsResultLeavesNoResultBesideTheNewFiles) {
+  // the earlier run's trajectory.csv has become a folder holding a file: the second run's rename
+  // of its log fails; the earlier result.json is gone first, so no result describes other files
+  const fs::path d = TestDir();
+  const fs::path out = d / "out";
+  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --frame 0.5 " + (d / "a.png").string() +
+                         " --size 64x48");
+  ASSERT_EQ(o.code, 0) << o.text;
+  ASSERT_TRUE(fs::exists(out / "overlays.jsonl"));
+  fs::remove(out / "trajectory.csv");
+  WriteText(out / "trajectory.csv" / "keep.txt", "user's file\n");
+  o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --set duration_s=3");
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, (out / "trajectory.csv").string());
+  EXPECT_HAS(o.text, "the folder '" + out.string() + "' holds no result.json now");
+  EXPECT_FALSE(fs::exists(out / "result.json"));
+  EXPECT_FALSE(fs::exists(out / "overlays.jsonl")) << "the first run's overlays are not this run's";
+  EXPECT_EQ(Files(out), (std::vector<std::string>{"trajectory.csv/keep.txt"}));
+}
+
 // ---- render of a recorded trial ----
 
 class RenderBadInput : public ::testing::Test {
