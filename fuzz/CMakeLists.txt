@@ -35,8 +35,9 @@ teletwin_fuzz_target(fuzz_mxt SOURCES ${src}/robots/rv2a/mxt.cpp)
 # KUKA RSI: the XML reader, the messages and the Ethernet configuration
 teletwin_fuzz_target(fuzz_rsi SOURCES ${src}/robots/kr6/rsi_xml.cpp ${src}/robots/kr6/rsi.cpp)
 
-# the UR wire formats: RTDE (the controller's session), primary/secondary, real-time, Robotiq
-teletwin_fuzz_target(fuzz_ur_wire SOURCES ${src}/robots/ur5/rtde.cpp ${src}/robots/ur5/ur_primary.cpp
+# the UR wire formats: RTDE (the controller's session and the driver's decoding of its answers),
+# primary/secondary, real-time, Robotiq
+teletwin_fuzz_target(fuzz_ur_wire SOURCES ${src}/robots/ur5/rtde.cpp ${src}/robots/ur5/rtde_driver_outputs.cpp ${src}/robots/ur5/ur_primary.cpp
                      ${src}/robots/ur5/robotiq.cpp)
 # URScript programs as the UR controller emulator receives them: compiled and run a few cycles
 file(GLOB urscript_srcs ${src}/robots/ur5/urscript/*.cpp)

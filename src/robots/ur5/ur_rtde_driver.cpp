@@ -8,6 +8,7 @@
 #include "core/byte_io.h"
 #include "core/realtime_pacer.h"
 #include "robots/joint_stream.h"
+#include "robots/ur5/rtde_driver_outputs.h"
 #include "robots/ur5/ur_services.h"
 #include "robots/ur5/ur_pose.h"
 #include "robots/ur5/ur_primary.h"
@@ -15,15 +16,6 @@
 namespace teletwin::ur {
 namespace {
 
-const std::vector<std::string> kOutputs{"timestamp",    "actual_q",      "actual_qd",
-                                        "robot_mode",   "safety_mode",   "runtime_state",
-                                        "output_int_register_24", "output_int_register_25",
-                                        "target_q"};
-std::vector<std::string> InputNames() {
-  std::vector<std::string> v{"input_int_register_24", "input_int_register_25", "input_int_register_26"};
-  for (int k = 0; k < 8; ++k) v.push_back("input_double_register_" + std::to_string(kRegValues + k));
-  return v;
-}
 std::string Join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
@@ -261,28 +253,30 @@ PortStatus UrRtdeDriver::Configure() {
     std::string payload;
     ByteWriter w(payload);
     if (protocol_ >= 2) w.F64(config_.frequency_hz);
-    w.Bytes(Join(kOutputs));
+    w.Bytes(Join(DriverOutputNames()));
     if (!Request(rtde_cmd::kSetupOutputs, payload, &p, &err)) return Fail(-1, err);
     ByteReader r(p.payload);
     if (protocol_ >= 2) output_recipe_ = r.U8();
     std::string types(r.Rest());
     if (types.find("NOT_FOUND") != std::string::npos || (protocol_ >= 2 && output_recipe_ == 0))
       return Fail(-1, "rtde: the controller refused the output recipe: " + types);
-    output_types_.clear();
-    for (const auto& t : SplitNames(types)) {
-      auto ty = ParseType(t);
-      if (!ty) return Fail(-1, "rtde: unknown type '" + t + "' in the output recipe's answer");
-      output_types_.push_back(*ty);
-    }
-    if (output_types_.size() != kOutputs.size()) return Fail(-1, "rtde: the output recipe's answer has the wrong length");
+    // each type as asked: a controller that answers another type (a DOUBLE robot_mode) is refused
+    // here, before any package of it is read
+    std::string why;
+    auto answered = CheckRecipeAnswer(DriverOutputNames(), true, types, &why);
+    if (!answered) return Fail(-1, "rtde: the output recipe's answer: " + why);
+    output_types_ = std::move(*answered);
   }
   {
-    if (!Request(rtde_cmd::kSetupInputs, Join(InputNames()), &p, &err)) return Fail(-1, err);
+    if (!Request(rtde_cmd::kSetupInputs, Join(DriverInputNames()), &p, &err)) return Fail(-1, err);
     ByteReader r(p.payload);
     input_recipe_ = r.U8();
     std::string types(r.Rest());
     if (input_recipe_ == 0 || types.find("IN_USE") != std::string::npos || types.find("NOT_FOUND") != std::string::npos)
       return Fail(-1, "rtde: the controller refused the input recipe (registers 24-31 taken by another client?): " + types);
+    // Write packs INT32 and DOUBLE registers: the controller must read them as such
+    std::string why;
+    if (!CheckRecipeAnswer(DriverInputNames(), false, types, &why)) return Fail(-1, "rtde: the input recipe's answer: " + why);
   }
   if (!Request(rtde_cmd::kStart, "", &p, &err)) return Fail(-1, err);
   if (p.payload.empty() || p.payload[0] != 1) return Fail(-1, "rtde: the controller refused to start");
@@ -327,23 +321,25 @@ PortStatus UrRtdeDriver::Configure() {
 }
 
 void UrRtdeDriver::TakeOutputs(double now_s, const RtdePacket& p) {
-  std::string_view data(p.payload);
-  if (protocol_ >= 2) {
-    if (data.empty() || static_cast<uint8_t>(data[0]) != output_recipe_) return;
-    data.remove_prefix(1);
+  DriverOutputs o;
+  std::string why;
+  const DecodeOutcome got = DecodeDriverOutputs(p.payload, protocol_, static_cast<uint8_t>(output_recipe_), output_types_, &o, &why);
+  if (got == DecodeOutcome::kOtherRecipe) return;
+  // a package too short or long, out of range or with joints not finite: refused whole, counted,
+  // the first five as events; the state stays the last good one (the link watchdog sees silence)
+  if (got != DecodeOutcome::kOk) {
+    if (invalid_++ < 5 && events_) events_->Add(now_s, "link_invalid", Name(), "ignored a data package: " + why);
+    return;
   }
-  std::vector<RtdeValue> v(output_types_.size());
-  for (size_t k = 0; k < v.size(); ++k)
-    if (!Unpack(output_types_[k], data, &v[k])) return;  // short: ignored (counted below)
   ++packages_in_;
   for (int j = 0; j < 6; ++j) {
-    state_.q_rad[j] = v[1].v[static_cast<size_t>(j)];
-    state_.qd_rad[j] = v[2].v[static_cast<size_t>(j)];
-    state_.q_target_rad[j] = v[8].v[static_cast<size_t>(j)];
+    state_.q_rad[j] = o.q_rad[static_cast<size_t>(j)];
+    state_.qd_rad[j] = o.qd_rad[static_cast<size_t>(j)];
+    state_.q_target_rad[j] = o.q_target_rad[static_cast<size_t>(j)];
   }
   state_.stamp_s = now_s;
   state_.valid = true;
-  int robot_mode = static_cast<int>(v[3].v[0]), safety_mode = static_cast<int>(v[4].v[0]);
+  const int robot_mode = o.robot_mode, safety_mode = o.safety_mode;
   bool stop = safety_mode != kSafetyNormal && safety_mode != kSafetyReduced;
   if (stop && !state_.safety_stop) {
     ++protective_stops_;
@@ -352,8 +348,8 @@ void UrRtdeDriver::TakeOutputs(double now_s, const RtdePacket& p) {
                                                      ", robot mode " + RobotModeName(robot_mode));
   }
   state_.safety_stop = stop || robot_mode != kRobotModeRunning;
-  program_status_ = static_cast<int>(v[6].v[0]);
-  echo_ = static_cast<int>(v[7].v[0]);
+  program_status_ = o.program_status;
+  echo_ = o.echo;
   if (!replay_) {
     auto it = sent_wall_s_.find(echo_);
     if (it != sent_wall_s_.end()) {
@@ -563,6 +559,7 @@ PortStatus UrRtdeDriver::Deactivate(double now_s) {
 void UrRtdeDriver::ReportMetrics(std::map<std::string, double>& metrics) const {
   metrics["link.packages_in"] = static_cast<double>(packages_in_);
   metrics["link.packages_out"] = static_cast<double>(packages_out_);
+  metrics["link.invalid"] = static_cast<double>(invalid_);
   metrics["robot.commands_refused"] = static_cast<double>(refused_);
   metrics["robot.controller_messages"] = static_cast<double>(messages_);
   metrics["robot.protective_stops"] = static_cast<double>(protective_stops_);

@@ -105,6 +105,7 @@ class UrRtdeDriver final : public RecordingDriver {
   std::optional<double> gripper_target_;
   // metrics
   long packages_in_ = 0, packages_out_ = 0, refused_ = 0, messages_ = 0, protective_stops_ = 0;
+  long invalid_ = 0;  // data packages refused (wrong length, out of range, joints not finite)
   std::map<int32_t, double> sent_wall_s_;
   std::vector<double> round_trips_s_;
 };
