@@ -216,7 +216,8 @@ TrialResult Trial::Run() {
   // success: the expected termination, then every check
   const std::string& reason = r.outcome.reason;
   const bool bad_end = reason.rfind("failed:", 0) == 0 || reason.rfind("safety_stop:", 0) == 0 ||
-                       reason.rfind("fault:", 0) == 0 || reason == "unstable" || reason == "mujoco_error";
+                       reason.rfind("fault:", 0) == 0 || reason.rfind("error:", 0) == 0 || reason == "unstable" ||
+                       reason == "mujoco_error";
   if (c.expect_termination == "done") r.success = reason.rfind("done:", 0) == 0;
   else if (c.expect_termination == "duration") r.success = reason == "duration";
   else r.success = !bad_end;

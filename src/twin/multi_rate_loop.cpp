@@ -78,11 +78,33 @@ bool MultiRateLoop::PortFault(PortStatus status, const char* what) {
 }
 
 void MultiRateLoop::EndAll() {
-  ends_started_ = true;
-  if (port_) port_->Deactivate(d_->time);
-  for (auto& e : entries_) {
+  if (!ends_started_) {
+    ends_started_ = true;
+    current_ = nullptr;
+    port_call_ = true;
+    if (port_) port_->Deactivate(d_->time);
+    port_call_ = false;
+  }
+  // resumable: after an End that threw, EndAfterError goes on with the next one
+  while (ends_next_ < entries_.size()) {
+    Entry& e = entries_[ends_next_++];
     TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
+    current_ = e.plugin;
     e.plugin->End(ctx);
+  }
+  current_ = nullptr;
+}
+
+void MultiRateLoop::EndAfterError() {
+  // at most one End (or the port's Deactivate) fails per pass: bounded by the entries
+  for (size_t pass = 0; pass <= entries_.size() + 1; ++pass) {
+    try {
+      EndAll();
+      return;
+    } catch (const std::exception& e) {
+      const std::string who = current_ ? current_->Name() : port_ ? port_->Name() : "loop";
+      if (events_) events_->Add(d_->time, "plugin_error", who, std::string("End: ") + e.what());
+    }
   }
 }
 
@@ -123,6 +145,7 @@ bool MultiRateLoop::Step() {
     started_ = true;
     for (auto& e : entries_) {
       TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
+      current_ = e.plugin;
       e.plugin->Start(ctx);
     }
   }
@@ -134,26 +157,36 @@ bool MultiRateLoop::Step() {
   for (auto& e : entries_) {
     if (!read_done && e.stage >= Stage::kCommanders) {
       read_done = true;
+      current_ = nullptr;
+      port_call_ = true;
       if (PortFault(last_read_ = port_->Read(d_->time), "Read")) return false;
     }
     if (!write_done && e.stage > Stage::kCommanders) {
       write_done = true;
+      current_ = nullptr;
+      port_call_ = true;
       if (PortFault(last_write_ = port_->Write(d_->time), "Write")) return false;
     }
     if (tick_ % e.every != 0) continue;
     TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
+    current_ = e.plugin;
     if (Finish(e.plugin->Update(ctx), e.plugin)) return false;
   }
+  current_ = nullptr;
+  port_call_ = true;
   if (!read_done && PortFault(last_read_ = port_->Read(d_->time), "Read")) return false;
   if (!write_done && PortFault(last_write_ = port_->Write(d_->time), "Write")) return false;
+  port_call_ = false;
   mj_step2(m_, d_);
   ++tick_;
   if (CheckWarnings()) return false;
   for (auto& e : entries_) {
     if ((tick_ - 1) % e.every != 0) continue;
     TickContext ctx{m_, d_, tick_, d_->time, e.every * m_->opt.timestep, events_};
+    current_ = e.plugin;
     if (Finish(e.plugin->AfterStep(ctx), e.plugin)) return false;
   }
+  current_ = nullptr;
   return true;
 }
 
@@ -173,13 +206,14 @@ LoopOutcome MultiRateLoop::Run(double duration_s) {
     ended_ = true;
     outcome_ = {"mujoco_error", e.what(), d_->time, tick_};
     if (events_) events_->Add(d_->time, "mujoco_error", "mujoco", e.what());
-    if (!ends_started_) {
-      try {
-        EndAll();
-      } catch (const MujocoError&) {
-        // the outcome already names the first error
-      }
-    }
+    EndAfterError();
+  } catch (const std::exception& e) {
+    // a plugin's (or the port's) own exception: recorded like a MuJoCo error, naming its source
+    const std::string who = current_ ? current_->Name() : port_call_ && port_ ? port_->Name() : "loop";
+    ended_ = true;
+    outcome_ = {"error:" + who, e.what(), d_->time, tick_};
+    if (events_) events_->Add(d_->time, "plugin_error", who, e.what());
+    EndAfterError();
   }
   return outcome_;
 }

@@ -23,9 +23,9 @@ namespace teletwin {
 // how a loop run ended
 struct LoopOutcome {
   // "duration", "done:<plugin>", "failed:<plugin>", "safety_stop:<plugin>", "stopped:<plugin>",
-  // "fault:<port>", "unstable"
+  // "fault:<port>", "unstable", "mujoco_error", "error:<plugin or port>" (an exception)
   std::string reason;
-  std::string detail;  // the plugin's StatusReason or MuJoCo's warning
+  std::string detail;  // the plugin's StatusReason, MuJoCo's warning or error, the exception's message
   double time_s = 0;
   int64_t ticks = 0;
 };
@@ -59,7 +59,10 @@ class MultiRateLoop {
   static int64_t TicksPerPeriod(double period_s, double timestep_s, const std::string& who);
 
   // runs until duration_s of simulated time or a plugin ends the trial; a MuJoCo error (thrown by
-  // the handler of twin/mujoco_model.h) ends it with reason "mujoco_error" and a `mujoco_error` event
+  // the handler of twin/mujoco_model.h) ends it with reason "mujoco_error" and a `mujoco_error`
+  // event; any other exception from a plugin or the port ends it with reason "error:<name>", the
+  // message as detail and a `plugin_error` event. Either way every plugin's End still runs (one
+  // that throws is recorded as another `plugin_error` event and the rest run on).
   LoopOutcome Run(double duration_s);
   // one tick; returns false when the trial ended (outcome in Outcome())
   bool Step();
@@ -76,6 +79,7 @@ class MultiRateLoop {
   bool PortFault(PortStatus status, const char* what);
   bool CheckWarnings();
   void EndAll();
+  void EndAfterError();  // the End()s not yet run, each guarded
 
   const mjModel* m_;
   mjData* d_;
@@ -90,6 +94,10 @@ class MultiRateLoop {
   bool started_ = false;
   bool ended_ = false;
   bool ends_started_ = false;  // EndAll ran (once only, also after a MuJoCo error)
+  size_t ends_next_ = 0;       // the next entry whose End runs
+  // what runs now (a plugin, else the port when port_call_): names an exception's source
+  Plugin* current_ = nullptr;
+  bool port_call_ = false;
   LoopOutcome outcome_;
   int warning_counts_[mjNWARNING] = {};
 };

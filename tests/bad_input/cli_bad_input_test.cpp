@@ -204,6 +204,28 @@ TEST(CliBadInput, StillThatTheTrialNeverReachesIsRecordedAsTheFailure) {
   EXPECT_FALSE(fs::exists(d / "late.png"));
 }
 
+TEST(CliBadInput, VideoThatCannotBeWrittenAtTheEndIsRecordedAsTheFailure) {
+  // the video's name is a folder holding a file: the frames encode, the final rename fails; the
+  // trial's result is still written, with that failure, and the folder keeps its file
+  const fs::path d = TestDir();
+  const fs::path out = d / "out";
+  WriteText(d / "v.mp4" / "keep.txt", "user's file\n");
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --video " + (d / "v.mp4").string() +
+                               " --size 64x48 --fps 5");
+  EXPECT_EQ(o.code, 1) << o.text;
+  const auto r = nlohmann::json::parse(ReadFile(out / "result.json"));
+  EXPECT_EQ(r["success"], false);
+  const std::string failure = r["failure"].get<std::string>();
+  EXPECT_EQ(failure.rfind("rendering failed finishing the video: ", 0), 0u) << failure;
+  EXPECT_HAS(failure, (d / "v.mp4").string());
+  EXPECT_EQ(r["termination"]["reason"].get<std::string>().rfind("done:", 0), 0u) << "the trial itself ran to its end";
+  int events = 0;
+  for (const auto& e : r["events"]) events += e["kind"] == "render_failed";
+  EXPECT_EQ(events, 1);
+  EXPECT_EQ(Files(d), (std::vector<std::string>{"out/overlays.jsonl", "out/result.json", "out/trajectory.csv", "v.mp4/keep.txt"}))
+      << "no temporary video left behind";
+}
+
 TEST(CliBadInput, RerunWhoseResultCannotBeReplacedLeavesTheEarlierRunAsItWas) {
   // the earlier run's result.json has become a folder holding a file: the second run (another
   // duration, so another trajectory) fails at its end and changes nothing in the folder

@@ -6,9 +6,15 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "bad_input/bad_input_util.h"
 #include "importer/urdf_importer.h"
+#include "scenario/registry.h"
+#include "scenario/scenario.h"
+#include "scenario/trial.h"
 #include "twin/multi_rate_loop.h"
 #include "twin/mujoco_model.h"
 
@@ -200,6 +206,98 @@ TEST(LoopBadInput, MujocoErrorEndsTheTrialWithARecordedOutcome) {
   EXPECT_TRUE(raiser.ended) << "every plugin's End sees the final state";
   ASSERT_FALSE(events.Events().empty());
   EXPECT_EQ(events.Events().back().kind, "mujoco_error");
+}
+
+
+// ---- a plugin's own exception inside a trial's loop ----
+
+// throws std::runtime_error from Update at t >= at_s (or from End when end_throws); counts its End
+class Thrower : public Plugin {
+ public:
+  Thrower(std::string name, double at_s, bool end_throws, std::shared_ptr<int> ends)
+      : name_(std::move(name)), at_s_(at_s), end_throws_(end_throws), ends_(std::move(ends)) {}
+  std::string Name() const override { return name_; }
+  double PeriodS() const override { return 0.01; }
+  PluginStatus Update(TickContext& ctx) override {
+    if (ctx.time_s >= at_s_ - 1e-9) throw std::runtime_error("boom at " + std::to_string(ctx.time_s) + " s (test)");
+    return PluginStatus::kContinue;
+  }
+  void End(TickContext&) override {
+    ++*ends_;
+    if (end_throws_) throw std::logic_error("End trouble (test)");
+  }
+
+ private:
+  std::string name_;
+  double at_s_;
+  bool end_throws_;
+  std::shared_ptr<int> ends_;
+};
+
+TEST(LoopBadInput, PluginExceptionEndsTheLoopAndEveryEndRuns) {
+  ModelPtr m = LoadModel(BadInputRoot() + "/models/scenes/testarm_scene.xml");
+  DataPtr d = MakeData(m.get());
+  EventLog events;
+  MultiRateLoop loop(m.get(), d.get(), &events);
+  auto ends = std::make_shared<int>(0);
+  Thrower first("first", 1e9, true, ends), thrower("thrower", 0.05, false, ends), last("last", 1e9, false, ends);
+  loop.Add(&first);
+  loop.Add(&thrower);
+  loop.Add(&last);
+  const LoopOutcome o = loop.Run(1.0);
+  EXPECT_EQ(o.reason, "error:thrower");
+  EXPECT_EQ(o.detail, "boom at 0.050000 s (test)");
+  EXPECT_NEAR(o.time_s, 0.05, 1e-9);
+  EXPECT_EQ(o.ticks, loop.Tick());
+  // the End of `first` throws too: recorded, and the two after it still run
+  EXPECT_EQ(*ends, 3);
+  ASSERT_EQ(events.Count("plugin_error"), 2);
+  EXPECT_EQ(events.Events()[0].source, "thrower");
+  EXPECT_EQ(events.Events()[0].detail, "boom at 0.050000 s (test)");
+  EXPECT_EQ(events.Events()[1].source, "first");
+  EXPECT_EQ(events.Events()[1].detail, "End: End trouble (test)");
+}
+
+// a trial with the plugin (and one that raises a MuJoCo error): result.json is written, with the
+// failure, the event and the other plugins' End run
+TEST(LoopBadInput, PluginExceptionOrMujocoErrorInATrialIsRecordedInResultJson) {
+  setenv("TELETWIN_DATA_DIR", BadInputRoot().c_str(), 1);
+  auto ends = std::make_shared<int>(0);
+  Registry::Instance().AddPlugin("test_thrower", [ends](const PluginSpec&, TrialContext&) {
+    return std::make_unique<Thrower>("test_thrower", 0.05, false, ends);
+  }, "tests/bad_input/import_and_loop_test.cpp");
+  Registry::Instance().AddPlugin("test_mju_error", [](const PluginSpec&, TrialContext&) {
+    return std::make_unique<RaisesMujocoError>();
+  }, "tests/bad_input/import_and_loop_test.cpp");
+  const fs::path dir = TestDir();
+  struct Case {
+    const char* type;
+    const char* reason;
+    const char* event;
+    const char* detail;
+  };
+  for (const Case& c : {Case{"test_thrower", "error:test_thrower", "plugin_error", "boom at 0.050000 s (test)"},
+                        Case{"test_mju_error", "mujoco_error", "mujoco_error", "engine trouble (test)"}}) {
+    const std::string yaml = WriteText(dir / (std::string(c.type) + ".yaml"), std::string("robot: testarm\nseed: 3\nduration_s: 1\n"
+                                       "plugins:\n  - type: joint_waypoints\n    waypoints_deg:\n      - [30, 20]\n  - type: ") +
+                                       c.type + "\n");
+    Trial trial(LoadScenario(yaml));
+    const TrialResult r = trial.Run();
+    const fs::path out = dir / c.type;
+    WriteOutputs(trial, r, out.string());
+    const auto j = nlohmann::json::parse(ReadFile(out / "result.json"));
+    EXPECT_EQ(j["termination"]["reason"], c.reason);
+    EXPECT_HAS(j["termination"]["detail"].get<std::string>(), c.detail);
+    EXPECT_NEAR(j["termination"]["time_s"].get<double>(), 0.05, 1e-9);
+    EXPECT_EQ(j["success"], false);
+    EXPECT_EQ(j["failure"].get<std::string>().rfind(std::string("termination '") + c.reason + "'", 0), 0u) << j["failure"];
+    int events = 0;
+    for (const auto& e : j["events"]) events += e["kind"] == c.event;
+    EXPECT_EQ(events, 1) << c.type;
+    // the log ends where the trial ended, and is complete (read back by the trajectory reader)
+    EXPECT_TRUE(fs::exists(out / "trajectory.csv"));
+  }
+  EXPECT_EQ(*ends, 1) << "the throwing plugin's End ran";
 }
 
 }  // namespace
