@@ -24,21 +24,25 @@ std::string Join(const std::vector<std::string>& v) {
   return s;
 }
 
-// progress of a long trial on stderr, by simulated time (never the wall clock): one line per tenth
+// progress of a long trial on stderr, by simulated time (never the wall clock): a line at each
+// tenth of the duration (the Update at that tick, before its step), and one where the trial ended
 class ProgressReport : public Plugin {
  public:
   ProgressReport(std::string name, double period_s, double duration_s)
       : name_(std::move(name)), period_s_(period_s), duration_s_(duration_s) {}
   std::string Name() const override { return "progress"; }
   double PeriodS() const override { return period_s_; }
-  PluginStatus Update(TickContext&) override { return PluginStatus::kContinue; }
-  PluginStatus AfterStep(TickContext& ctx) override {
-    std::fprintf(stderr, "teletwin: %s: t=%.1f of %.1f s (%.0f%%)\n", name_.c_str(), ctx.time_s, duration_s_,
-                 100.0 * ctx.time_s / duration_s_);
+  PluginStatus Update(TickContext& ctx) override {
+    if (ctx.tick > 0) Print(ctx.time_s, "");
     return PluginStatus::kContinue;
   }
+  void End(TickContext& ctx) override { Print(ctx.time_s, ", ended"); }
 
  private:
+  void Print(double t_s, const char* end) const {
+    std::fprintf(stderr, "teletwin: %s: t=%.1f of %.1f s (%.0f%%)%s\n", name_.c_str(), t_s, duration_s_, 100.0 * t_s / duration_s_,
+                 end);
+  }
   std::string name_;
   double period_s_, duration_s_;
 };
@@ -195,7 +199,7 @@ TrialResult Trial::Run() {
   r.scenario_file = c.file;
   r.seed = c.seed;
   const double ticks = c.duration_s / c.timestep_s;
-  if (report_progress_ && ticks >= kAnnounceTicks) {
+  if (report_progress_ && ticks >= announce_ticks_) {
     std::fprintf(stderr, "teletwin: %s: %.0f ticks of %g s for %g s of simulated time; progress every tenth\n", c.name.c_str(),
                  ticks, c.timestep_s, c.duration_s);
     progress_ = std::make_unique<ProgressReport>(c.name, std::ceil(ticks / 10) * c.timestep_s, c.duration_s);

@@ -47,6 +47,9 @@ struct TrialResult {
   std::optional<PacingStats> pacing;         // a real-time run's cycle timing (not in result.json: wall-clock)
 };
 
+// a trial of this many ticks or more is announced and reports its progress (Trial::ReportProgress)
+inline constexpr double kAnnounceTicks = 1e7;
+
 class Trial {
  public:
   // builds everything; throws ConfigError / MujocoError with an actionable message
@@ -75,8 +78,12 @@ class Trial {
   // and stills; call before Run(). Throws ConfigError for a bad camera or size.
   void EnableVideo(const std::string& video_path, std::vector<StillRequest> stills = {});
   const VideoCapture* Video() const { return video_.get(); }
-  // before Run(): a trial of kAnnounceTicks ticks or more says so on stderr and reports its progress
-  void ReportProgress(bool on) { report_progress_ = on; }
+  // before Run(): a trial of announce_ticks ticks or more says so on stderr and reports its
+  // progress, one line per tenth of its simulated time and one at its end
+  void ReportProgress(bool on, double announce_ticks = kAnnounceTicks) {
+    report_progress_ = on;
+    announce_ticks_ = announce_ticks;
+  }
   // the scenario's plugins, in order
   std::vector<Plugin*> Plugins() const {
     std::vector<Plugin*> out;
@@ -101,13 +108,12 @@ class Trial {
   std::unique_ptr<VideoCapture> video_;
   std::unique_ptr<RealtimePacer> pacer_;
   bool report_progress_ = false;
+  double announce_ticks_ = kAnnounceTicks;
   std::unique_ptr<teletwin::Plugin> progress_;
 };
 
 // the most ticks one trial runs (docs/RELIABILITY.md): a day at 0.1 ms
 inline constexpr int64_t kMaxTrialTicks = 1'000'000'000;
-// a trial of this many ticks or more is announced and reports its progress (Trial::ReportProgress)
-inline constexpr double kAnnounceTicks = 1e7;
 
 // result.json text (keys sorted, numbers round-trip exact, no wall-clock time)
 std::string ResultJson(const TrialResult& r);

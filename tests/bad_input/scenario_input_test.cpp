@@ -186,5 +186,39 @@ TEST_F(ScenarioInput, TrajectoryLogBeyondItsLimitIsRefusedUpFront) {
   EXPECT_HAS(e, "lower log.trajectory_rate_hz or duration_s");
 }
 
+
+TEST_F(ScenarioInput, LargeTrialAnnouncesItsWorkAndReportsProgressWithoutChangingItsResult) {
+  // 2000 ticks with the announcement threshold at 1000 (kAnnounceTicks, 1e7, is the default): the
+  // text a user sees on stderr, and the same result.json as without it
+  const std::string p = Write("progress.yaml", "robot: testarm\nseed: 3\nduration_s: 2\nexpect_termination: duration\n"
+                                                "physics: {timestep_s: 0.001}\nplugins:\n  - type: joint_waypoints\n"
+                                                "    waypoints_deg:\n      - [30, 20]\n    dwell_s: 100\n");
+  const std::vector<std::string> sets{"name=longrun"};
+  Trial quiet(LoadScenario(p, sets));
+  const std::string quiet_json = ResultJson(quiet.Run());
+  Trial told(LoadScenario(p, sets));
+  told.ReportProgress(true, 1000);
+  ::testing::internal::CaptureStderr();
+  const TrialResult r = told.Run();
+  const std::string text = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(r.outcome.reason, "duration");
+  EXPECT_EQ(r.outcome.ticks, 2000);
+  std::string expected = "teletwin: longrun: 2000 ticks of 0.001 s for 2 s of simulated time; progress every tenth\n";
+  for (int k = 1; k <= 9; ++k) {
+    char line[96];
+    std::snprintf(line, sizeof line, "teletwin: longrun: t=%.1f of 2.0 s (%d%%)\n", 0.2 * k, 10 * k);
+    expected += line;
+  }
+  expected += "teletwin: longrun: t=2.0 of 2.0 s (100%), ended\n";
+  EXPECT_EQ(text, expected);
+  EXPECT_EQ(ResultJson(r), quiet_json) << "the report reads simulated time only and changes nothing recorded";
+  // below the threshold: not a word
+  Trial small(LoadScenario(p, sets));
+  small.ReportProgress(true, 2001);
+  ::testing::internal::CaptureStderr();
+  small.Run();
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
 }  // namespace
 }  // namespace teletwin
