@@ -22,7 +22,8 @@ set(CMAKE_C_FLAGS_SANITIZE "-O1 ${teletwin_line_tables}")
 option(TELETWIN_BUILD_TESTS "build the GoogleTest suite" ON)
 option(TELETWIN_BUILD_BENCH "build the Google Benchmark targets" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer for every target (docs/RELIABILITY.md); tests run
-# with the committed LeakSanitizer suppressions (tests/sanitizers/lsan.supp: Mesa's llvmpipe only)
+# with the committed LeakSanitizer suppressions (tests/sanitizers/lsan.supp: by library only, Mesa's
+# libOSMesa and the OpenXR loader; nothing of teletwin)
 option(TELETWIN_SANITIZE "build with -fsanitize=address,undefined" OFF)
 # libFuzzer targets of the input parsers (fuzz/CMakeLists.txt; clang only)
 option(TELETWIN_FUZZ "build the libFuzzer targets (clang)" OFF)

@@ -79,7 +79,8 @@ inline void ApplyVideoArgs(const Args& a, VideoSettings& s) {
   if (auto cams = a.All("--camera"); !cams.empty()) s.cameras = cams;
   if (auto size = a.Value("--size")) ParseSize("--size", *size, &s.width, &s.height);
   if (auto fps = a.Int("--fps")) {
-    if (*fps < 1 || *fps > 240) throw UsageError("--fps must be in 1..240, got " + std::to_string(*fps));
+    if (*fps < 1 || *fps > render::kMaxVideoFps)
+      throw UsageError("--fps must be in 1.." + std::to_string(render::kMaxVideoFps) + ", got " + std::to_string(*fps));
     s.fps = static_cast<int>(*fps);
   }
   if (auto q = a.Value("--quality")) {

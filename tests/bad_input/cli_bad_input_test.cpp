@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bad_input/bad_input_util.h"
+#include "render/video_encoder.h"
 
 namespace teletwin {
 namespace {
@@ -53,6 +54,21 @@ TEST(CliBadInput, FrameAtInfOrNanIsAUsageError) {
     EXPECT_EQ(o.code, 2) << t << ": " << o.text;
     EXPECT_HAS(o.text, "--frame time must be a finite number of seconds >= 0, got '" + t + "'");
   }
+}
+
+TEST(CliBadInput, FrameRateBeyondTheEncoderIsAnErrorBeforeTheTrial) {
+  // beyond render::kMaxVideoFps, and a rate the size makes too much for H.264 level 6.2
+  const fs::path d = TestDir();
+  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "out").string() + " --video " + (d / "v.mp4").string() +
+                         " --fps 241");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_HAS(o.text, "--fps must be in 1.." + std::to_string(render::kMaxVideoFps) + ", got 241");
+  o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "out").string() + " --video " + (d / "v.mp4").string() +
+               " --fps 240 --size 7680x4320");
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "video '" + (d / "v.mp4").string() + "': 7680x4320 at 240 fps is 31104000 macroblocks per second, beyond "
+                     "H.264 level 6.2's " + std::to_string(render::kMaxMacroblocksPerSecond) + "; lower the size or the frame rate");
+  EXPECT_TRUE(Files(d).empty()) << "nothing written";
 }
 
 TEST(CliBadInput, FrameAfterTheTrialEndsIsAUsageError) {

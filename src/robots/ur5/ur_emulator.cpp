@@ -160,12 +160,15 @@ void UrEmulator::ServiceClient(Client& c) {
   c.in_line += in;
   size_t nl;
   while ((nl = c.in_line.find('\n')) != std::string::npos) {
+    // a whole line beyond the limit too, not only one still waiting for its newline
+    if (nl > kMaxLine) break;
     std::string line = Trim(c.in_line.substr(0, nl));
     c.in_line.erase(0, nl + 1);
     if (c.service == "dashboard") HandleDashboard(c, line);
     else c.out += gripper_.Handle(line, now_s_) + "\n";
   }
-  if (c.in_line.size() > kMaxLine) {
+  nl = c.in_line.find('\n');
+  if ((nl == std::string::npos ? c.in_line.size() : nl) > kMaxLine) {
     Log(c.service + ": closing " + c.stream.Peer().ToString() + ": a line longer than " + std::to_string(kMaxLine) + " bytes");
     c.closing = true;
   }
