@@ -2,10 +2,12 @@
 // builds anything: the soundness check (CheckUrdfFile: XML, finite numbers, one tree, signs and
 // ranges), the <teletwin> extension (ReadUrdfExtension) and, for a file both accept, urdfdom's
 // parser. Each either accepts or throws ImportError naming the file; nothing else may escape.
-// The readers take a path, so the input goes to a file of this process first.
+// The readers take a path, so the input goes to a file of this process first (in $TMPDIR, else
+// /tmp), removed when the process exits.
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -17,6 +19,25 @@
 #include "importer/urdf_check.h"
 #include "importer/urdf_importer.h"
 
+namespace {
+
+// the one input file of this process; its destructor runs at exit (libFuzzer ends with exit())
+struct InputFile {
+  std::string path;
+  InputFile() {
+    const char* dir = std::getenv("TMPDIR");
+    path = std::string(dir && *dir ? dir : "/tmp") + "/fuzz_urdf." + std::to_string(::getpid()) + ".urdf";
+  }
+  ~InputFile() { std::remove(path.c_str()); }
+};
+
+const std::string& InputPath() {
+  static const InputFile file;
+  return file.path;
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);  // urdfdom's chatter
   return 0;
@@ -24,7 +45,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace teletwin::importer;
-  static const std::string path = "/tmp/fuzz_urdf." + std::to_string(::getpid()) + ".urdf";
+  const std::string& path = InputPath();
   const std::string text(reinterpret_cast<const char*>(data), size);
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
   bool sound = false;

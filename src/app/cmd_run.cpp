@@ -156,7 +156,6 @@ int RunSuite(const std::vector<std::string>& argv) {
       if (auto [it, fresh] = names.emplace(config.name, f); !fresh)
         throw ConfigError(f + ": scenario name '" + config.name + "' is also the name of " + it->second +
                           "; both would write " + (fs::path(out) / config.name).string());
-      ++ran;
       Trial trial(config);
       // one trial per seed system comes with a video (`video: {in_suite: true}`)
       if (config.video.in_suite) trial.EnableVideo((fs::path(out) / config.name / "video.mp4").string());
@@ -164,6 +163,7 @@ int RunSuite(const std::vector<std::string>& argv) {
       TrialResult r = trial.Run();
       const std::string path = WriteOutputs(trial, r, (fs::path(out) / config.name).string());
       PrintSummary(r, path);
+      ++ran;  // counted once its results are written: a trial that throws is "could not run" only
       failed += !r.success;
       summary.push_back({{"scenario", r.scenario}, {"file", f}, {"success", r.success}, {"termination", r.outcome.reason},
                          {"result", fs::relative(path, out).string()}});

@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/bounded_line.h"
+
 namespace teletwin {
 
 TrajectoryRecorder::TrajectoryRecorder(const mjModel* m, double rate_hz, double duration_s)
@@ -154,7 +156,7 @@ TrajectoryLog ReadTrajectoryLog(const std::string& path) {
   return ReadTrajectoryLog(in, path);
 }
 
-TrajectoryLog ReadTrajectoryLog(std::istream& in, const std::string& path) {
+TrajectoryLog ReadTrajectoryLog(std::istream& in, const std::string& path, const TrajectoryReadLimits& limits) {
   TrajectoryLog log;
   std::string line;
   int lineno = 0;
@@ -163,10 +165,10 @@ TrajectoryLog ReadTrajectoryLog(std::istream& in, const std::string& path) {
   auto fail = [&](const std::string& what) {
     throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + what);
   };
-  while (std::getline(in, line)) {
+  // each line read up to its limit only (std::getline would hold a line of any length first)
+  for (bool too_long = false; GetBoundedLine(in, line, limits.line_bytes, &too_long);) {
     ++lineno;
-    if (line.size() > kMaxTrajectoryLineBytes)
-      fail("a line of more than " + std::to_string(kMaxTrajectoryLineBytes) + " bytes; not a teletwin trajectory log");
+    if (too_long) fail("a line of more than " + std::to_string(limits.line_bytes) + " bytes; not a teletwin trajectory log");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     if (lineno == 1 && line != "# teletwin trajectory v1") fail("not a teletwin trajectory v1 log (the first line must be '# teletwin trajectory v1')");
@@ -205,9 +207,9 @@ TrajectoryLog ReadTrajectoryLog(std::istream& in, const std::string& path) {
       header_seen = true;
       continue;
     }
-    if (log.time_s.size() >= kMaxTrajectoryRows || (log.time_s.size() + 1) * columns > kMaxTrajectoryValues)
-      fail("more than " + std::to_string(std::min(kMaxTrajectoryRows, kMaxTrajectoryValues / columns)) +
-           " rows; teletwin reads logs of at most " + std::to_string(kMaxTrajectoryValues) + " numbers (docs/RELIABILITY.md)");
+    if (log.time_s.size() >= limits.rows || (log.time_s.size() + 1) * columns > limits.values)
+      fail("more than " + std::to_string(std::min(limits.rows, limits.values / columns)) + " rows; teletwin reads logs of at most " +
+           std::to_string(limits.rows) + " rows and " + std::to_string(limits.values) + " numbers (docs/RELIABILITY.md)");
     std::vector<double> row;
     row.reserve(columns);
     const char* p = line.data();

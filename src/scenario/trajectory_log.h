@@ -46,6 +46,12 @@ inline constexpr int kMaxTrajectoryColumns = 100000;            // nq and nu eac
 inline constexpr size_t kMaxTrajectoryRows = 20'000'000;
 inline constexpr size_t kMaxTrajectoryValues = 200'000'000;     // rows x columns (1.6 GB of doubles)
 inline constexpr size_t kMaxTrajectoryLineBytes = 64u << 20;
+// the reader's limits (the constants above unless a test lowers them)
+struct TrajectoryReadLimits {
+  size_t rows = kMaxTrajectoryRows;
+  size_t values = kMaxTrajectoryValues;
+  size_t line_bytes = kMaxTrajectoryLineBytes;  // a longer line is refused before more of it is read
+};
 
 // one parsed trajectory log
 struct TrajectoryLog {
@@ -65,7 +71,7 @@ struct TrajectoryLog {
 // wrong length, a time that does not increase, no rows, or a size beyond the limits above
 TrajectoryLog ReadTrajectoryLog(const std::string& path);
 // the same from a stream; `path` names it in messages
-TrajectoryLog ReadTrajectoryLog(std::istream& in, const std::string& path);
+TrajectoryLog ReadTrajectoryLog(std::istream& in, const std::string& path, const TrajectoryReadLimits& limits = {});
 
 // the column header of a model's log: time_s, qpos:<joint>[.<coordinate>]..., ctrl:<actuator>...
 std::vector<std::string> TrajectoryColumns(const mjModel* m);

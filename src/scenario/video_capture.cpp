@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/bounded_line.h"
 #include "render/png_writer.h"
 #include "scenario/overlay_json.h"
 #include "scenario/scenario.h"
@@ -282,21 +283,27 @@ bool ReadRecordedVideoSettings(const std::string& path, VideoSettings& s) {
   return true;
 }
 
-std::vector<OverlayEntry> ReadOverlayLog(const std::string& path, int nq) {
-  std::vector<OverlayEntry> entries;
+std::vector<OverlayEntry> ReadOverlayLog(const std::string& path, int nq, const OverlayReadLimits& limits) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw std::runtime_error("'" + path + "' is a folder, not an overlays.jsonl");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open '" + path + "'");
+  return ReadOverlayLog(in, path, nq, limits);
+}
+
+std::vector<OverlayEntry> ReadOverlayLog(std::istream& in, const std::string& path, int nq, const OverlayReadLimits& limits) {
+  std::vector<OverlayEntry> entries;
   int lineno = 0;
-  for (std::string line; std::getline(in, line);) {
+  // each line read up to its limit only (std::getline would hold a line of any length first)
+  std::string line;
+  for (bool too_long = false; GetBoundedLine(in, line, limits.line_bytes, &too_long);) {
     ++lineno;
     const auto fail = [&](const std::string& what) {
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + what);
     };
-    if (line.size() > kMaxOverlayLineBytes) fail("a line of more than " + std::to_string(kMaxOverlayLineBytes) + " bytes");
+    if (too_long) fail("a line of more than " + std::to_string(limits.line_bytes) + " bytes");
     if (line.empty()) continue;
-    if (entries.size() >= kMaxOverlayLines) fail("more than " + std::to_string(kMaxOverlayLines) + " frames");
+    if (entries.size() >= limits.lines) fail("more than " + std::to_string(limits.lines) + " frames");
     nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded()) fail("not one JSON object (a line of overlays.jsonl is one frame)");
     if (!j.is_object()) fail("expected a JSON object with t and overlays, got " + std::string(j.type_name()));

@@ -6,6 +6,7 @@
 // same video. Live runs log each frame's overlays and operator viewpoint (overlays.jsonl) and make
 // the trajectory log hold each frame's state.
 
+#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
@@ -128,9 +129,16 @@ struct OverlayEntry {
 };
 inline constexpr size_t kMaxOverlayLineBytes = 16u << 20;
 inline constexpr size_t kMaxOverlayLines = 10'000'000;
+// the overlays.jsonl reader's limits (the constants above unless a test lowers them)
+struct OverlayReadLimits {
+  size_t lines = kMaxOverlayLines;
+  size_t line_bytes = kMaxOverlayLineBytes;  // a longer line is refused before more of it is read
+};
 // reads overlays.jsonl strictly (every field: presence, type, range; times increasing; ghosts
 // with nq positions); throws std::runtime_error naming file, line and field
-std::vector<OverlayEntry> ReadOverlayLog(const std::string& path, int nq);
+std::vector<OverlayEntry> ReadOverlayLog(const std::string& path, int nq, const OverlayReadLimits& limits = {});
+// the same from a stream; `path` names it in errors
+std::vector<OverlayEntry> ReadOverlayLog(std::istream& in, const std::string& path, int nq, const OverlayReadLimits& limits = {});
 
 // re-renders a recorded trial: DIR/trajectory.csv (+ overlays.jsonl beside it) into videos/stills;
 // returns the renderer's info. The log's columns must be its model's, every still within the log.

@@ -141,6 +141,36 @@ TEST(CliBadInput, SetMessagesNameTheSet) {
   EXPECT_LACKS(o.text, "operator[]");
 }
 
+// ---- out of memory: the message, not a raw std::bad_alloc ----
+
+// ulimit -v caps the address space, which AddressSanitizer's shadow memory needs whole: under
+// ASan (the sanitizer build runs this CLI sanitized too) the case cannot be set up, so it is not
+// compiled there
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TELETWIN_TEST_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define TELETWIN_TEST_UNDER_ASAN 1
+#endif
+#ifndef TELETWIN_TEST_UNDER_ASAN
+TEST(CliBadInput, OutOfMemoryIsAMessageNotARawBadAlloc) {
+  // a day at 200 Hz is within the trajectory log's limits (17.28 million rows of 5 numbers, 691 MB
+  // reserved up front); in an 800 MB address space (a run takes ~400 MB of it: the libraries,
+  // Mesa's llvmpipe) the reservation fails before the trial
+  const fs::path d = TestDir();
+  const CliOutput o = RunCli(std::string("run ") + kSmoke + " --out " + (d / "out").string() +
+                                 " --set duration_s=86400 --set log.trajectory_rate_hz=200",
+                             "ulimit -v 800000; TELETWIN_DATA_DIR=" + BadInputRoot());
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "teletwin run: error: out of memory (an input beyond what this machine holds; docs/RELIABILITY.md lists "
+                     "teletwin's limits)");
+  EXPECT_LACKS(o.text, "bad_alloc");
+  EXPECT_FALSE(fs::exists(d / "out" / "result.json"));
+}
+#endif
+
 // ---- suite: names checked, broken scenarios named, the summary always written ----
 
 TEST(CliBadInput, SuiteNeverWritesOutsideItsOutAndGoesOnPastBrokenScenarios) {
@@ -150,6 +180,10 @@ TEST(CliBadInput, SuiteNeverWritesOutsideItsOutAndGoesOnPastBrokenScenarios) {
   WriteText(root / "scenarios/a_escape.yaml", std::string(kTestArmScenario) + "default: true\nname: ../../escaped\n");
   WriteText(root / "scenarios/b_broken.yaml", "robot: testarm\ndefault: true\nduration_s: [1\n");
   WriteText(root / "scenarios/c_same_name.yaml", std::string(kTestArmScenario) + "default: true\nname: smoke_testarm\n");
+  // loads, but its trial cannot be built (three start angles for two joints): counted as could
+  // not run, not also as run
+  WriteText(root / "scenarios/d_bad_start.yaml", std::string(kTestArmScenario) + "default: true\nname: d_bad_start\n"
+                                                 "initial_q_deg: [1, 2, 3]\n");
   const fs::path out = d / "deep" / "er" / "out";
   const CliOutput o = RunCli("suite --out " + out.string(), "TELETWIN_DATA_DIR=" + root.string());
   EXPECT_EQ(o.code, 1) << o.text;
@@ -157,16 +191,18 @@ TEST(CliBadInput, SuiteNeverWritesOutsideItsOutAndGoesOnPastBrokenScenarios) {
   EXPECT_HAS(o.text, "b_broken.yaml:");
   EXPECT_HAS(o.text, "YAML syntax error");
   EXPECT_HAS(o.text, "scenario name 'smoke_testarm' is also the name of");
-  EXPECT_HAS(o.text, "1 scenarios run, 0 failed, 3 could not run");
+  EXPECT_HAS(o.text, "d_bad_start.yaml: error: ");
+  EXPECT_HAS(o.text, "key 'initial_q_deg': 3");
+  EXPECT_HAS(o.text, "1 scenarios run, 0 failed, 4 could not run");
   // the good scenario ran; nothing was written beside or above --out
   EXPECT_TRUE(fs::exists(out / "smoke_testarm" / "result.json")) << o.text;
   EXPECT_TRUE(Files(d / "deep" / "er").size() == Files(out).size());
   EXPECT_FALSE(fs::exists(d / "deep" / "escaped"));
   const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
-  ASSERT_EQ(summary.size(), 4u);
+  ASSERT_EQ(summary.size(), 5u);
   int errors = 0;
   for (const auto& s : summary) errors += s.contains("error");
-  EXPECT_EQ(errors, 3);
+  EXPECT_EQ(errors, 4);
 }
 
 TEST(CliBadInput, RunRefusesANameThatLeavesItsFolder) {

@@ -300,5 +300,64 @@ TEST(LoopBadInput, PluginExceptionOrMujocoErrorInATrialIsRecordedInResultJson) {
   EXPECT_EQ(*ends, 1) << "the throwing plugin's End ran";
 }
 
+
+// ---- sizes and values of the importer's input ----
+
+TEST(ImportBadInput, NanVertexInAMeshIsRefusedAndNothingIsWritten) {
+  const fs::path d = TestDir();
+  importer::ImportOptions o;
+  o.urdf_path = WriteText(d / "arm.urdf", ArmWithMesh(d, "1", 0.1));
+  std::string obj = ReadFile(d / "cube.obj");
+  const size_t third = obj.find("v ", obj.find("v ", obj.find("v ") + 1) + 1);  // vertex 2 (from 0)
+  obj.replace(third, obj.find('\n', third) - third, "v nan 0 0");
+  WriteText(d / "cube.obj", obj);
+  o.out_path = (d / "robots" / "arm.xml").string();
+  o.collision = importer::CollisionMode::kPrimitives;
+  const std::string e = ErrorMessage([&] { importer::ImportUrdf(o); });
+  // the index is the mesh reader's (assimp joins and reorders the file's vertices)
+  EXPECT_HAS(e, o.urdf_path + ": link 'l1' <visual> 0: mesh '" + (d / "cube.obj").string() + "': vertex ");
+  EXPECT_HAS(e, " is not finite (NaN or infinity)");
+  EXPECT_FALSE(fs::exists(d / "robots" / "arm.xml"));
+  EXPECT_EQ(FilesUnder(d / "robots").size(), 0u);
+}
+
+TEST(ImportBadInput, OversizedUrdfIsRefusedBeforeParsing) {
+  // 33 MiB (sparse: only its size is looked at) against kMaxUrdfBytes, 32 MiB
+  const fs::path d = TestDir();
+  const std::string urdf = WriteText(d / "huge.urdf", "<robot name=\"x\">\n");
+  fs::resize_file(urdf, 33u << 20);
+  importer::ImportOptions o;
+  o.urdf_path = urdf;
+  o.out_path = (d / "robots" / "arm.xml").string();
+  const std::string e = ErrorMessage([&] { importer::ImportUrdf(o); });
+  EXPECT_HAS(e, urdf + ": the file has " + std::to_string(33u << 20) + " bytes; teletwin reads URDF files of at most " +
+                    std::to_string(32u << 20) + " bytes");
+  EXPECT_FALSE(fs::exists(d / "robots"));
+}
+
+
+TEST(ImportBadInput, FlatMeshAsAHullCollisionIsExplainedNotARawQhullCode) {
+  // the cube squashed into the plane z = 0: no convex hull exists; MuJoCo's compiler passes
+  // Qhull's QH6154 on, and the message says what it means and what to do
+  const fs::path d = TestDir();
+  importer::ImportOptions o;
+  std::string urdf = ArmUrdf("1", "2");
+  const std::string box = "<box size=\"0.1 0.1 0.1\"/>";
+  urdf.replace(urdf.find(box), box.size(), "<mesh filename=\"cube.obj\"/>");
+  o.urdf_path = WriteText(d / "arm.urdf", urdf);
+  std::string obj;
+  for (int i = 0; i < 8; ++i)
+    obj += "v " + std::to_string(0.1 * (i & 1)) + " " + std::to_string(0.1 * ((i >> 1) & 1)) + " 0\n";
+  obj += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  WriteText(d / "cube.obj", obj);
+  o.out_path = (d / "robots" / "arm.xml").string();
+  o.collision = importer::CollisionMode::kHull;
+  const std::string e = ErrorMessage([&] { importer::ImportUrdf(o); });
+  EXPECT_HAS(e, "the model for " + o.out_path + " does not load in MuJoCo");
+  EXPECT_HAS(e, "(a collision mesh is flat or degenerate, so no convex hull exists: use --collision primitives or fix the mesh)");
+  EXPECT_FALSE(fs::exists(d / "robots" / "arm.xml"));
+  EXPECT_EQ(FilesUnder(d / "robots").size(), 0u);
+}
+
 }  // namespace
 }  // namespace teletwin

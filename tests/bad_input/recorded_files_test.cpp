@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "bad_input/bad_input_util.h"
 #include "render/video_encoder.h"
@@ -202,6 +203,67 @@ TEST_F(RecordedFiles, EncoderRefusesRatesBeyondH264Level62BeforeOpening) {
   o.fps = 30;
   EXPECT_HAS(ErrorMessage([&] { render::VideoEncoder enc(o); }), "beyond 7680 px a side");
   EXPECT_FALSE(fs::exists(o.path));
+}
+
+
+// ---- the readers' size limits (lowered through their limits struct: the real ones take GBs) ----
+
+TEST_F(RecordedFiles, TrajectoryRowAndValueLimitsAreRefusedNamingTheLine) {
+  const std::string rows = "0,0,0,0,0\n0.02,0,0,0,0\n0.04,0,0,0,0\n0.06,0,0,0,0\n";  // lines 8..11
+  std::istringstream a(std::string(kHeader) + rows);
+  TrajectoryReadLimits few_rows;
+  few_rows.rows = 3;
+  EXPECT_EQ(ErrorMessage([&] { ReadTrajectoryLog(a, "t.csv", few_rows); }),
+            "t.csv:11: more than 3 rows; teletwin reads logs of at most 3 rows and " + std::to_string(kMaxTrajectoryValues) +
+                " numbers (docs/RELIABILITY.md)");
+  std::istringstream b(std::string(kHeader) + rows);
+  TrajectoryReadLimits few_values;
+  few_values.values = 12;  // 2 rows of 5 columns
+  EXPECT_EQ(ErrorMessage([&] { ReadTrajectoryLog(b, "t.csv", few_values); }),
+            "t.csv:10: more than 2 rows; teletwin reads logs of at most " + std::to_string(kMaxTrajectoryRows) +
+                " rows and 12 numbers (docs/RELIABILITY.md)");
+  // at the limits exactly: read
+  std::istringstream c(std::string(kHeader) + rows);
+  TrajectoryReadLimits exact;
+  exact.rows = 4;
+  exact.values = 20;
+  EXPECT_EQ(ReadTrajectoryLog(c, "t.csv", exact).time_s.size(), 4u);
+}
+
+TEST_F(RecordedFiles, TrajectoryLineBeyondItsLimitIsRefusedBeforeItIsRead) {
+  // a 1 MB row with a 64-byte limit: the reader stops after 65 bytes of it
+  const std::string head = std::string(kHeader) + "0,0,0,0,0\n";
+  std::istringstream in(head + std::string(1u << 20, '1') + "\n");
+  TrajectoryReadLimits limits;
+  limits.line_bytes = 64;
+  EXPECT_EQ(ErrorMessage([&] { ReadTrajectoryLog(in, "t.csv", limits); }),
+            "t.csv:9: a line of more than 64 bytes; not a teletwin trajectory log");
+  EXPECT_EQ(static_cast<size_t>(in.tellg()), head.size() + 65);
+}
+
+TEST_F(RecordedFiles, OverlayFrameAndLineLimitsAreRefusedNamingTheLine) {
+  const std::string frames = "{\"t\":0,\"overlays\":{}}\n{\"t\":0.1,\"overlays\":{}}\n{\"t\":0.2,\"overlays\":{}}\n";
+  std::istringstream a(frames);
+  OverlayReadLimits two;
+  two.lines = 2;
+  EXPECT_EQ(ErrorMessage([&] { ReadOverlayLog(a, "o.jsonl", 2, two); }), "o.jsonl:3: more than 2 frames");
+  std::istringstream b(frames);
+  EXPECT_EQ(ReadOverlayLog(b, "o.jsonl", 2).size(), 3u);
+  // a 1 MB line with a 32-byte limit: the reader stops after 33 bytes of it
+  std::istringstream c(std::string(frames, 0, frames.find('\n') + 1) + "{\"t\":0.1,\"overlays\":{\"x\":\"" + std::string(1u << 20, 'x'));
+  OverlayReadLimits short_lines;
+  short_lines.line_bytes = 32;
+  EXPECT_EQ(ErrorMessage([&] { ReadOverlayLog(c, "o.jsonl", 2, short_lines); }), "o.jsonl:2: a line of more than 32 bytes");
+  EXPECT_EQ(static_cast<size_t>(c.tellg()), frames.find('\n') + 1 + 33);
+}
+
+TEST_F(RecordedFiles, ResultJsonBeyondItsLimitIsRefusedBeforeReading) {
+  // 257 MiB, sparse: only its size is looked at
+  const std::string p = WriteText(dir_ / "result.json", "{");
+  fs::resize_file(p, kMaxResultJsonBytes + 1);
+  VideoSettings s;
+  EXPECT_EQ(ErrorMessage([&] { ReadRecordedVideoSettings(p, s); }),
+            p + ": larger than " + std::to_string(kMaxResultJsonBytes) + " bytes");
 }
 
 }  // namespace

@@ -220,5 +220,21 @@ TEST_F(ScenarioInput, LargeTrialAnnouncesItsWorkAndReportsProgressWithoutChangin
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
+
+TEST_F(ScenarioInput, YamlNestedBeyondItsDepthLimitIsRefusedNamingTheKey) {
+  // 65 maps inside each other are refused (kMaxYamlDepth is 64), 63 are read
+  std::string deep, key;
+  for (int k = 0; k < 65; ++k) deep += "{a: ";
+  deep += "1" + std::string(65, '}');
+  const std::string p = Write("deep.yaml", "x: " + deep + "\n");
+  const std::string e = ErrorMessage([&] { LoadYamlFile(p); });
+  EXPECT_HAS(e, p + ":1: key 'x");
+  EXPECT_HAS(e, "': nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+  std::string ok;
+  for (int k = 0; k < 63; ++k) ok += "{a: ";
+  ok += "1" + std::string(63, '}');
+  EXPECT_NO_THROW(LoadYamlFile(Write("ok.yaml", "x: " + ok + "\n")));
+}
+
 }  // namespace
 }  // namespace teletwin
