@@ -166,7 +166,8 @@ TrajectoryLog ReadTrajectoryLog(std::istream& in, const std::string& path, const
     throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + what);
   };
   // each line read up to its limit only (std::getline would hold a line of any length first)
-  for (bool too_long = false; GetBoundedLine(in, line, limits.line_bytes, &too_long);) {
+  BoundedLineReader lines(in, limits.line_bytes);
+  for (bool too_long = false; lines.Next(line, &too_long);) {
     ++lineno;
     if (too_long) fail("a line of more than " + std::to_string(limits.line_bytes) + " bytes; not a teletwin trajectory log");
     if (!line.empty() && line.back() == '\r') line.pop_back();

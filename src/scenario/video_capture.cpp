@@ -296,7 +296,8 @@ std::vector<OverlayEntry> ReadOverlayLog(std::istream& in, const std::string& pa
   int lineno = 0;
   // each line read up to its limit only (std::getline would hold a line of any length first)
   std::string line;
-  for (bool too_long = false; GetBoundedLine(in, line, limits.line_bytes, &too_long);) {
+  BoundedLineReader lines(in, limits.line_bytes);
+  for (bool too_long = false; lines.Next(line, &too_long);) {
     ++lineno;
     const auto fail = [&](const std::string& what) {
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": " + what);
