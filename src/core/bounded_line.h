@@ -2,8 +2,9 @@
 // Reading a text file line by line with a bound on the line's length: std::getline reads a line
 // whole into memory whatever its length, so a reader of outside input that checks the length
 // afterwards has already allocated it. BoundedLineReader reads blocks and never holds more than
-// the limit and one block. Pure C++.
+// the limit and one block (at most 256 KiB). Pure C++.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <istream>
@@ -13,7 +14,9 @@ namespace teletwin {
 
 class BoundedLineReader {
  public:
-  // the block read from `in` at a time
+  // the blocks read from `in`: the first of kFirstBlockBytes, each next one twice the last, up to
+  // kBlockBytes (a small file costs a small buffer)
+  static constexpr size_t kFirstBlockBytes = 4096;
   static constexpr size_t kBlockBytes = 256u << 10;
 
   // reads lines of `in` (borrowed) of at most max_bytes each
@@ -44,11 +47,12 @@ class BoundedLineReader {
       buf_.erase(0, pos_);
       pos_ = 0;
       const size_t had = buf_.size();
-      buf_.resize(had + kBlockBytes);
-      in_.read(buf_.data() + had, static_cast<std::streamsize>(kBlockBytes));
+      buf_.resize(had + block_);
+      in_.read(buf_.data() + had, static_cast<std::streamsize>(block_));
       const size_t got = static_cast<size_t>(in_.gcount());
       buf_.resize(had + got);
       if (got == 0 || in_.bad()) ended_ = true;
+      block_ = std::min(2 * block_, kBlockBytes);
     }
   }
 
@@ -57,6 +61,7 @@ class BoundedLineReader {
   size_t max_bytes_;
   std::string buf_;  // read, not yet returned from pos_ on
   size_t pos_ = 0;
+  size_t block_ = kFirstBlockBytes;  // the next read's size
   bool ended_ = false;
 };
 

@@ -232,14 +232,14 @@ TEST_F(RecordedFiles, TrajectoryRowAndValueLimitsAreRefusedNamingTheLine) {
 }
 
 TEST_F(RecordedFiles, TrajectoryLineBeyondItsLimitIsRefusedBeforeItIsRead) {
-  // a 1 MB row with a 64-byte limit: the reader stops after its first block (256 KiB) of input
+  // a 1 MB row with a 64-byte limit: the reader stops after its first block (4 KiB) of input
   const std::string head = std::string(kHeader) + "0,0,0,0,0\n";
   std::istringstream in(head + std::string(1u << 20, '1') + "\n");
   TrajectoryReadLimits limits;
   limits.line_bytes = 64;
   EXPECT_EQ(ErrorMessage([&] { ReadTrajectoryLog(in, "t.csv", limits); }),
             "t.csv:9: a line of more than 64 bytes; not a teletwin trajectory log");
-  EXPECT_EQ(static_cast<size_t>(in.tellg()), BoundedLineReader::kBlockBytes);
+  EXPECT_EQ(static_cast<size_t>(in.tellg()), BoundedLineReader::kFirstBlockBytes);
 }
 
 TEST_F(RecordedFiles, OverlayFrameAndLineLimitsAreRefusedNamingTheLine) {
@@ -250,12 +250,12 @@ TEST_F(RecordedFiles, OverlayFrameAndLineLimitsAreRefusedNamingTheLine) {
   EXPECT_EQ(ErrorMessage([&] { ReadOverlayLog(a, "o.jsonl", 2, two); }), "o.jsonl:3: more than 2 frames");
   std::istringstream b(frames);
   EXPECT_EQ(ReadOverlayLog(b, "o.jsonl", 2).size(), 3u);
-  // a 1 MB line with a 32-byte limit: the reader stops after its first block (256 KiB) of input
+  // a 1 MB line with a 32-byte limit: the reader stops after its first block (4 KiB) of input
   std::istringstream c(std::string(frames, 0, frames.find('\n') + 1) + "{\"t\":0.1,\"overlays\":{\"x\":\"" + std::string(1u << 20, 'x'));
   OverlayReadLimits short_lines;
   short_lines.line_bytes = 32;
   EXPECT_EQ(ErrorMessage([&] { ReadOverlayLog(c, "o.jsonl", 2, short_lines); }), "o.jsonl:2: a line of more than 32 bytes");
-  EXPECT_EQ(static_cast<size_t>(c.tellg()), BoundedLineReader::kBlockBytes);
+  EXPECT_EQ(static_cast<size_t>(c.tellg()), BoundedLineReader::kFirstBlockBytes);
 }
 
 TEST_F(RecordedFiles, ResultJsonBeyondItsLimitIsRefusedBeforeReading) {
