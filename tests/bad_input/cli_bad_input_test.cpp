@@ -225,14 +225,19 @@ TEST(CliBadInput, NonUtf8FilePathIsWrittenReplacedNotAFailureAfterTheTrial) {
 
 // ---- outputs: one run's results in a folder, the failure recorded with them ----
 
+// a run into `out` with a still (so it writes overlays.jsonl too), as the earlier run of a folder
+void RunWithStill(const fs::path& d, const fs::path& out) {
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --frame 0.5 " + (d / "a.png").string() +
+                               " --size 64x48");
+  ASSERT_EQ(o.code, 0) << o.text;
+  ASSERT_TRUE(fs::exists(out / "overlays.jsonl"));
+}
+
 TEST(CliBadInput, RerunWithoutVideoRemovesTheEarlierRunsOverlays) {
   const fs::path d = TestDir();
   const fs::path out = d / "out";
-  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --frame 0.5 " + (d / "a.png").string() +
-                         " --size 64x48");
-  ASSERT_EQ(o.code, 0) << o.text;
-  ASSERT_TRUE(fs::exists(out / "overlays.jsonl"));
-  o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string());
+  ASSERT_NO_FATAL_FAILURE(RunWithStill(d, out));
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string());
   ASSERT_EQ(o.code, 0) << o.text;
   EXPECT_FALSE(fs::exists(out / "overlays.jsonl")) << "a stale overlays.jsonl of the first run beside the second's result";
   EXPECT_EQ(Files(out), (std::vector<std::string>{"result.json", "trajectory.csv"}));
@@ -301,13 +306,10 @@ TEST(CliBadInput, RerunThatFailsBeforeItsResultLeavesNoResultBesideTheNewFiles) 
   // of its log fails; the earlier result.json is gone first, so no result describes other files
   const fs::path d = TestDir();
   const fs::path out = d / "out";
-  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --frame 0.5 " + (d / "a.png").string() +
-                         " --size 64x48");
-  ASSERT_EQ(o.code, 0) << o.text;
-  ASSERT_TRUE(fs::exists(out / "overlays.jsonl"));
+  ASSERT_NO_FATAL_FAILURE(RunWithStill(d, out));
   fs::remove(out / "trajectory.csv");
   WriteText(out / "trajectory.csv" / "keep.txt", "user's file\n");
-  o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --set duration_s=3");
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --set duration_s=3");
   EXPECT_EQ(o.code, 1) << o.text;
   EXPECT_HAS(o.text, (out / "trajectory.csv").string());
   EXPECT_HAS(o.text, "the folder '" + out.string() + "' holds no result.json now");
