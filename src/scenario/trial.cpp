@@ -24,21 +24,25 @@ std::string Join(const std::vector<std::string>& v) {
   return s;
 }
 
-// progress of a long trial on stderr, by simulated time (never the wall clock): one line per tenth
+// progress of a long trial on stderr, by simulated time (never the wall clock): a line at each
+// tenth of the duration (the Update at that tick, before its step), and one where the trial ended
 class ProgressReport : public Plugin {
  public:
   ProgressReport(std::string name, double period_s, double duration_s)
       : name_(std::move(name)), period_s_(period_s), duration_s_(duration_s) {}
   std::string Name() const override { return "progress"; }
   double PeriodS() const override { return period_s_; }
-  PluginStatus Update(TickContext&) override { return PluginStatus::kContinue; }
-  PluginStatus AfterStep(TickContext& ctx) override {
-    std::fprintf(stderr, "teletwin: %s: t=%.1f of %.1f s (%.0f%%)\n", name_.c_str(), ctx.time_s, duration_s_,
-                 100.0 * ctx.time_s / duration_s_);
+  PluginStatus Update(TickContext& ctx) override {
+    if (ctx.tick > 0) Print(ctx.time_s, "");
     return PluginStatus::kContinue;
   }
+  void End(TickContext& ctx) override { Print(ctx.time_s, ", ended"); }
 
  private:
+  void Print(double t_s, const char* end) const {
+    std::fprintf(stderr, "teletwin: %s: t=%.1f of %.1f s (%.0f%%)%s\n", name_.c_str(), t_s, duration_s_, 100.0 * t_s / duration_s_,
+                 end);
+  }
   std::string name_;
   double period_s_, duration_s_;
 };
@@ -195,7 +199,7 @@ TrialResult Trial::Run() {
   r.scenario_file = c.file;
   r.seed = c.seed;
   const double ticks = c.duration_s / c.timestep_s;
-  if (report_progress_ && ticks >= kAnnounceTicks) {
+  if (report_progress_ && ticks >= announce_ticks_) {
     std::fprintf(stderr, "teletwin: %s: %.0f ticks of %g s for %g s of simulated time; progress every tenth\n", c.name.c_str(),
                  ticks, c.timestep_s, c.duration_s);
     progress_ = std::make_unique<ProgressReport>(c.name, std::ceil(ticks / 10) * c.timestep_s, c.duration_s);
@@ -216,7 +220,8 @@ TrialResult Trial::Run() {
   // success: the expected termination, then every check
   const std::string& reason = r.outcome.reason;
   const bool bad_end = reason.rfind("failed:", 0) == 0 || reason.rfind("safety_stop:", 0) == 0 ||
-                       reason.rfind("fault:", 0) == 0 || reason == "unstable" || reason == "mujoco_error";
+                       reason.rfind("fault:", 0) == 0 || reason.rfind("error:", 0) == 0 || reason == "unstable" ||
+                       reason == "mujoco_error";
   if (c.expect_termination == "done") r.success = reason.rfind("done:", 0) == 0;
   else if (c.expect_termination == "duration") r.success = reason == "duration";
   else r.success = !bad_end;
@@ -331,14 +336,36 @@ std::string WriteOutputs(const Trial& trial, const TrialResult& r, const std::st
     staged.push_back(std::make_unique<AtomicFile>((fs::path(dir) / name).string()));
     staged.back()->Write(it->second);
   }
-  // renamed in order, result.json last: a result.json always points at a complete log, and the
-  // files of an earlier run that this one does not write go before the new result appears
-  for (size_t i = 0; i + 1 < staged.size(); ++i) staged[i]->Commit();
+  // the earlier run's result.json goes first: from here until the new one is renamed in, the
+  // folder holds no result, never a result beside another run's files. A result.json that is not
+  // a file (a folder, a socket) or cannot be removed stops the run here, with the folder as it was.
+  const fs::path result = fs::path(dir) / "result.json";
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(result, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_regular_file(st) && !fs::is_symlink(st))
+      throw std::runtime_error("cannot replace '" + result.string() + "': it is not a file; nothing in '" + dir +
+                               "' was changed");
+    if (!fs::remove(result, ec) || ec)
+      throw std::runtime_error("cannot remove the earlier run's '" + result.string() + "': " + ec.message() +
+                               "; nothing in '" + dir + "' was changed");
+  }
+  // the files of an earlier run that this one does not write, then the new files, result.json last:
+  // a failure on the way leaves no result.json (the run has no result), never a mix under one
   for (const char* name : kRunFiles)
     if (!files.count(name)) {
-      std::error_code ec;
-      fs::remove(fs::path(dir) / name, ec);
+      const fs::path stale = fs::path(dir) / name;
+      if (fs::remove(stale, ec); ec)
+        throw std::runtime_error("cannot remove the earlier run's '" + stale.string() + "': " + ec.message() +
+                                 "; the folder holds no result.json now");
     }
+  for (size_t i = 0; i + 1 < staged.size(); ++i) {
+    try {
+      staged[i]->Commit();
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string(e.what()) + "; the folder '" + dir + "' holds no result.json now");
+    }
+  }
   staged.back()->Commit();
   return (fs::path(dir) / "result.json").string();
 }

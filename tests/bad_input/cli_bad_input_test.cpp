@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bad_input/bad_input_util.h"
+#include "render/video_encoder.h"
 
 namespace teletwin {
 namespace {
@@ -53,6 +54,21 @@ TEST(CliBadInput, FrameAtInfOrNanIsAUsageError) {
     EXPECT_EQ(o.code, 2) << t << ": " << o.text;
     EXPECT_HAS(o.text, "--frame time must be a finite number of seconds >= 0, got '" + t + "'");
   }
+}
+
+TEST(CliBadInput, FrameRateBeyondTheEncoderIsAnErrorBeforeTheTrial) {
+  // beyond render::kMaxVideoFps, and a rate the size makes too much for H.264 level 6.2
+  const fs::path d = TestDir();
+  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "out").string() + " --video " + (d / "v.mp4").string() +
+                         " --fps 241");
+  EXPECT_EQ(o.code, 2) << o.text;
+  EXPECT_HAS(o.text, "--fps must be in 1.." + std::to_string(render::kMaxVideoFps) + ", got 241");
+  o = Teletwin(std::string("run ") + kSmoke + " --out " + (d / "out").string() + " --video " + (d / "v.mp4").string() +
+               " --fps 240 --size 7680x4320");
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "video '" + (d / "v.mp4").string() + "': 7680x4320 at 240 fps is 31104000 macroblocks per second, beyond "
+                     "H.264 level 6.2's " + std::to_string(render::kMaxMacroblocksPerSecond) + "; lower the size or the frame rate");
+  EXPECT_TRUE(Files(d).empty()) << "nothing written";
 }
 
 TEST(CliBadInput, FrameAfterTheTrialEndsIsAUsageError) {
@@ -125,6 +141,36 @@ TEST(CliBadInput, SetMessagesNameTheSet) {
   EXPECT_LACKS(o.text, "operator[]");
 }
 
+// ---- out of memory: the message, not a raw std::bad_alloc ----
+
+// ulimit -v caps the address space, which AddressSanitizer's shadow memory needs whole: under
+// ASan (the sanitizer build runs this CLI sanitized too) the case cannot be set up, so it is not
+// compiled there
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TELETWIN_TEST_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define TELETWIN_TEST_UNDER_ASAN 1
+#endif
+#ifndef TELETWIN_TEST_UNDER_ASAN
+TEST(CliBadInput, OutOfMemoryIsAMessageNotARawBadAlloc) {
+  // a day at 200 Hz is within the trajectory log's limits (17.28 million rows of 5 numbers, 691 MB
+  // reserved up front); in an 800 MB address space (a run takes ~400 MB of it: the libraries,
+  // Mesa's llvmpipe) the reservation fails before the trial
+  const fs::path d = TestDir();
+  const CliOutput o = RunCli(std::string("run ") + kSmoke + " --out " + (d / "out").string() +
+                                 " --set duration_s=86400 --set log.trajectory_rate_hz=200",
+                             "ulimit -v 800000; TELETWIN_DATA_DIR=" + BadInputRoot());
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "teletwin run: error: out of memory (an input beyond what this machine holds; docs/RELIABILITY.md lists "
+                     "teletwin's limits)");
+  EXPECT_LACKS(o.text, "bad_alloc");
+  EXPECT_FALSE(fs::exists(d / "out" / "result.json"));
+}
+#endif
+
 // ---- suite: names checked, broken scenarios named, the summary always written ----
 
 TEST(CliBadInput, SuiteNeverWritesOutsideItsOutAndGoesOnPastBrokenScenarios) {
@@ -134,6 +180,10 @@ TEST(CliBadInput, SuiteNeverWritesOutsideItsOutAndGoesOnPastBrokenScenarios) {
   WriteText(root / "scenarios/a_escape.yaml", std::string(kTestArmScenario) + "default: true\nname: ../../escaped\n");
   WriteText(root / "scenarios/b_broken.yaml", "robot: testarm\ndefault: true\nduration_s: [1\n");
   WriteText(root / "scenarios/c_same_name.yaml", std::string(kTestArmScenario) + "default: true\nname: smoke_testarm\n");
+  // loads, but its trial cannot be built (three start angles for two joints): counted as could
+  // not run, not also as run
+  WriteText(root / "scenarios/d_bad_start.yaml", std::string(kTestArmScenario) + "default: true\nname: d_bad_start\n"
+                                                 "initial_q_deg: [1, 2, 3]\n");
   const fs::path out = d / "deep" / "er" / "out";
   const CliOutput o = RunCli("suite --out " + out.string(), "TELETWIN_DATA_DIR=" + root.string());
   EXPECT_EQ(o.code, 1) << o.text;
@@ -141,16 +191,18 @@ TEST(CliBadInput, SuiteNeverWritesOutsideItsOutAndGoesOnPastBrokenScenarios) {
   EXPECT_HAS(o.text, "b_broken.yaml:");
   EXPECT_HAS(o.text, "YAML syntax error");
   EXPECT_HAS(o.text, "scenario name 'smoke_testarm' is also the name of");
-  EXPECT_HAS(o.text, "1 scenarios run, 0 failed, 3 could not run");
+  EXPECT_HAS(o.text, "d_bad_start.yaml: error: ");
+  EXPECT_HAS(o.text, "key 'initial_q_deg': 3");
+  EXPECT_HAS(o.text, "1 scenarios run, 0 failed, 4 could not run");
   // the good scenario ran; nothing was written beside or above --out
   EXPECT_TRUE(fs::exists(out / "smoke_testarm" / "result.json")) << o.text;
   EXPECT_TRUE(Files(d / "deep" / "er").size() == Files(out).size());
   EXPECT_FALSE(fs::exists(d / "deep" / "escaped"));
   const auto summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
-  ASSERT_EQ(summary.size(), 4u);
+  ASSERT_EQ(summary.size(), 5u);
   int errors = 0;
   for (const auto& s : summary) errors += s.contains("error");
-  EXPECT_EQ(errors, 3);
+  EXPECT_EQ(errors, 4);
 }
 
 TEST(CliBadInput, RunRefusesANameThatLeavesItsFolder) {
@@ -173,14 +225,19 @@ TEST(CliBadInput, NonUtf8FilePathIsWrittenReplacedNotAFailureAfterTheTrial) {
 
 // ---- outputs: one run's results in a folder, the failure recorded with them ----
 
+// a run into `out` with a still (so it writes overlays.jsonl too), as the earlier run of a folder
+void RunWithStill(const fs::path& d, const fs::path& out) {
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --frame 0.5 " + (d / "a.png").string() +
+                               " --size 64x48");
+  ASSERT_EQ(o.code, 0) << o.text;
+  ASSERT_TRUE(fs::exists(out / "overlays.jsonl"));
+}
+
 TEST(CliBadInput, RerunWithoutVideoRemovesTheEarlierRunsOverlays) {
   const fs::path d = TestDir();
   const fs::path out = d / "out";
-  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --frame 0.5 " + (d / "a.png").string() +
-                         " --size 64x48");
-  ASSERT_EQ(o.code, 0) << o.text;
-  ASSERT_TRUE(fs::exists(out / "overlays.jsonl"));
-  o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string());
+  ASSERT_NO_FATAL_FAILURE(RunWithStill(d, out));
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string());
   ASSERT_EQ(o.code, 0) << o.text;
   EXPECT_FALSE(fs::exists(out / "overlays.jsonl")) << "a stale overlays.jsonl of the first run beside the second's result";
   EXPECT_EQ(Files(out), (std::vector<std::string>{"result.json", "trajectory.csv"}));
@@ -202,6 +259,63 @@ TEST(CliBadInput, StillThatTheTrialNeverReachesIsRecordedAsTheFailure) {
   for (const auto& e : r["events"]) event = event || e["kind"] == "render_failed";
   EXPECT_TRUE(event);
   EXPECT_FALSE(fs::exists(d / "late.png"));
+}
+
+TEST(CliBadInput, VideoThatCannotBeWrittenAtTheEndIsRecordedAsTheFailure) {
+  // the video's name is a folder holding a file: the frames encode, the final rename fails; the
+  // trial's result is still written, with that failure, and the folder keeps its file
+  const fs::path d = TestDir();
+  const fs::path out = d / "out";
+  WriteText(d / "v.mp4" / "keep.txt", "user's file\n");
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --video " + (d / "v.mp4").string() +
+                               " --size 64x48 --fps 5");
+  EXPECT_EQ(o.code, 1) << o.text;
+  const auto r = nlohmann::json::parse(ReadFile(out / "result.json"));
+  EXPECT_EQ(r["success"], false);
+  const std::string failure = r["failure"].get<std::string>();
+  EXPECT_EQ(failure.rfind("rendering failed finishing the video: ", 0), 0u) << failure;
+  EXPECT_HAS(failure, (d / "v.mp4").string());
+  EXPECT_EQ(r["termination"]["reason"].get<std::string>().rfind("done:", 0), 0u) << "the trial itself ran to its end";
+  int events = 0;
+  for (const auto& e : r["events"]) events += e["kind"] == "render_failed";
+  EXPECT_EQ(events, 1);
+  EXPECT_EQ(Files(d), (std::vector<std::string>{"out/overlays.jsonl", "out/result.json", "out/trajectory.csv", "v.mp4/keep.txt"}))
+      << "no temporary video left behind";
+}
+
+TEST(CliBadInput, RerunWhoseResultCannotBeReplacedLeavesTheEarlierRunAsItWas) {
+  // the earlier run's result.json has become a folder holding a file: the second run (another
+  // duration, so another trajectory) fails at its end and changes nothing in the folder
+  const fs::path d = TestDir();
+  const fs::path out = d / "out";
+  CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string());
+  ASSERT_EQ(o.code, 0) << o.text;
+  const std::string first_log = ReadFile(out / "trajectory.csv");
+  fs::remove(out / "result.json");
+  WriteText(out / "result.json" / "keep.txt", "user's file\n");
+  o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --set duration_s=3");
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, "cannot replace '" + (out / "result.json").string() + "': it is not a file; nothing in '" + out.string() +
+                         "' was changed");
+  EXPECT_EQ(ReadFile(out / "trajectory.csv"), first_log);
+  EXPECT_EQ(Files(out), (std::vector<std::string>{"result.json/keep.txt", "trajectory.csv"}));
+}
+
+TEST(CliBadInput, RerunThatFailsBeforeItsResultLeavesNoResultBesideTheNewFiles) {
+  // the earlier run's trajectory.csv has become a folder holding a file: the second run's rename
+  // of its log fails; the earlier result.json is gone first, so no result describes other files
+  const fs::path d = TestDir();
+  const fs::path out = d / "out";
+  ASSERT_NO_FATAL_FAILURE(RunWithStill(d, out));
+  fs::remove(out / "trajectory.csv");
+  WriteText(out / "trajectory.csv" / "keep.txt", "user's file\n");
+  const CliOutput o = Teletwin(std::string("run ") + kSmoke + " --out " + out.string() + " --set duration_s=3");
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_HAS(o.text, (out / "trajectory.csv").string());
+  EXPECT_HAS(o.text, "the folder '" + out.string() + "' holds no result.json now");
+  EXPECT_FALSE(fs::exists(out / "result.json"));
+  EXPECT_FALSE(fs::exists(out / "overlays.jsonl")) << "the first run's overlays are not this run's";
+  EXPECT_EQ(Files(out), (std::vector<std::string>{"trajectory.csv/keep.txt"}));
 }
 
 // ---- render of a recorded trial ----

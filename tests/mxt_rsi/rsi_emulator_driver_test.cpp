@@ -186,14 +186,19 @@ TEST(RsiEmulatorDriver, LateWrongAndSilentAnswersAreCountedAndStopRsiAtTheLimit)
   auto f = sensor.AnswerEach(5, {0, 0, 0, 0, 0, 0});
   ASSERT_TRUE(f);
   EXPECT_GT(f->ipoc, 4294967295ull) << "IPOC is a 64-bit number";
-  // wrong IPOC echoes: late
-  for (int k = 0; k < 4; ++k) {
+  // wrong IPOC echoes: late, and counted as wrong when they arrive within their cycle (on a
+  // loaded machine one may come after its cycle: then it is late without an answer), so echo
+  // until four wrong ones are counted, at most 8 times (under the late limit of 10; the run of
+  // late answers is reset below)
+  int echoes = 0;
+  for (; echoes < 8 && s.Get(&RsiEmulator::WrongIpoc) < 4; ++echoes) {
     auto g = sensor.Next();
     ASSERT_TRUE(g);
     sensor.Answer({0, 0, 0, 0, 0, 0}, g->ipoc - 4);
+    if (echoes >= 3) WaitFor([&] { return s.Get(&RsiEmulator::WrongIpoc) >= 4; }, 0.05);
   }
-  EXPECT_TRUE(WaitFor([&] { return s.Get(&RsiEmulator::Late) >= 4; }));
-  EXPECT_GE(s.Get(&RsiEmulator::WrongIpoc), 4);
+  EXPECT_TRUE(WaitFor([&] { return s.Get(&RsiEmulator::WrongIpoc) >= 4; }));
+  EXPECT_GE(s.Get(&RsiEmulator::Late), 4);
   // back in time resets the run of late answers, then silence stops RSI after 10
   ASSERT_TRUE(sensor.AnswerEach(3, {0, 0, 0, 0, 0, 0}));
   EXPECT_EQ(s.Get(&RsiEmulator::Stops), 0);
