@@ -25,6 +25,12 @@ endfunction()
 
 # the scenario reader's YAML rules and --set
 teletwin_fuzz_target(fuzz_yaml SOURCES ${src}/scenario/yaml_reader.cpp LIBS yaml-cpp Eigen3::Eigen)
+# a whole scenario file through the schema's reader (LoadScenario) with one --set; the robot
+# modules' numbers come from the sanitized library (not coverage-instrumented, their code is not
+# the parser)
+teletwin_fuzz_target(fuzz_scenario SOURCES ${src}/scenario/scenario.cpp ${src}/scenario/yaml_reader.cpp
+                     LIBS teletwin::robots yaml-cpp Eigen3::Eigen)
+target_include_directories(fuzz_scenario PRIVATE ${PROJECT_BINARY_DIR}/generated)
 # overlays.jsonl lines: OverlaysFromJson and CameraFromJson
 teletwin_fuzz_target(fuzz_overlays SOURCES ${src}/scenario/overlay_json.cpp
                      LIBS nlohmann_json::nlohmann_json Eigen3::Eigen mujoco::mujoco)

@@ -5,12 +5,6 @@
 
 namespace teletwin {
 
-std::string FormatNumber(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
-
 RobotInfo RobotInfoOf(const ArmSpec& spec) {
   RobotInfo info;
   info.id = spec.id;

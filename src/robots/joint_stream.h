@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/joint_motion_limiter.h"
+#include "core/number_text.h"
 #include "robots/arm.h"
 #include "robots/robot_info.h"
 #include "robots/robot_port.h"
@@ -48,8 +49,5 @@ class JointStream {
 
 // the port's view of an arm (id, maker, joints, limits, gripper)
 RobotInfo RobotInfoOf(const ArmSpec& spec);
-
-// "%.17g"
-std::string FormatNumber(double x);
 
 }  // namespace teletwin

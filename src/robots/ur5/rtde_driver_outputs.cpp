@@ -5,14 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/number_text.h"
+
 namespace teletwin::ur {
 namespace {
-
-std::string Num(double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
 
 // a whole number within int32's range, checked before the cast (a cast of 1e300 or NaN is undefined)
 bool ToInt32(double x, int* out) {
@@ -103,13 +99,13 @@ DecodeOutcome DecodeDriverOutputs(std::string_view payload, int protocol, uint8_
   }
   // timestamp, then the three joint vectors: finite, else the package is refused as a whole
   if (!std::isfinite(v[0].v[0])) {
-    *why = "timestamp is " + Num(v[0].v[0]);
+    *why = "timestamp is " + FormatNumber(v[0].v[0]);
     return DecodeOutcome::kInvalid;
   }
   for (size_t k : {size_t{1}, size_t{2}, size_t{8}})
     for (size_t j = 0; j < 6; ++j)
       if (!std::isfinite(v[k].v[j])) {
-        *why = names[k] + "[" + std::to_string(j) + "] is " + Num(v[k].v[j]);
+        *why = names[k] + "[" + std::to_string(j) + "] is " + FormatNumber(v[k].v[j]);
         return DecodeOutcome::kInvalid;
       }
   DriverOutputs o;
@@ -121,7 +117,7 @@ DecodeOutcome DecodeDriverOutputs(std::string_view payload, int protocol, uint8_
   const size_t at[] = {3, 4, 6, 7};
   for (size_t i = 0; i < 4; ++i)
     if (!ToInt32(v[at[i]].v[0], ints[i])) {
-      *why = names[at[i]] + " is " + Num(v[at[i]].v[0]) + ", not a 32-bit integer";
+      *why = names[at[i]] + " is " + FormatNumber(v[at[i]].v[0]) + ", not a 32-bit integer";
       return DecodeOutcome::kInvalid;
     }
   *out = o;

@@ -27,12 +27,6 @@ uint16_t PortOf(const UrRtdeDriverConfig& c, const std::string& service) {
     if (name == service) return port;
   return 0;
 }
-std::string Num(double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
-
 }  // namespace
 
 // teletwin's control program (docs/UR.md): a command word, a sequence number and a target in the
@@ -126,9 +120,9 @@ std::string UrControlProgram(double cycle_s, double timeout_s, double stop_decel
   std::string tcp = "p[";
   for (int k = 0; k < 6; ++k) tcp += (k ? ", " : "") + std::string("read_input_float_register(") + std::to_string(kRegTcp + k) + ")";
   tcp += "]";
-  const std::pair<const char*, std::string> fill[] = {{"${P}", Num(cycle_s)},
-                                                      {"${T}", Num(timeout_s)},
-                                                      {"${A}", Num(stop_decel_rad_s2)},
+  const std::pair<const char*, std::string> fill[] = {{"${P}", FormatNumber(cycle_s)},
+                                                      {"${T}", FormatNumber(timeout_s)},
+                                                      {"${A}", FormatNumber(stop_decel_rad_s2)},
                                                       {"${Q}", q},
                                                       {"${C}", tcp}};
   std::string s = kControlProgram;
@@ -176,7 +170,7 @@ bool UrRtdeDriver::Request(uint8_t command, const std::string& payload, RtdePack
     double left = deadline - MonotonicNow();
     if (left <= 0) {
       *error = "rtde: no answer to command '" + std::string(1, static_cast<char>(command)) + "' within " +
-               Num(config_.connect_timeout_s) + " s";
+               FormatNumber(config_.connect_timeout_s) + " s";
       return false;
     }
     std::string buf;
@@ -197,7 +191,7 @@ bool UrRtdeDriver::DashboardLine(const std::string& command, std::string* reply,
     }
     double left = deadline - MonotonicNow();
     if (left <= 0) {
-      *error = "dashboard: no answer to '" + command + "' within " + Num(config_.connect_timeout_s) + " s";
+      *error = "dashboard: no answer to '" + command + "' within " + FormatNumber(config_.connect_timeout_s) + " s";
       return false;
     }
     if (!dashboard_.ReceiveWait(-1, std::min(left, 0.05), dashboard_buf_, error)) return false;
@@ -216,7 +210,7 @@ bool UrRtdeDriver::GripperLine(double now_s, const std::string& command, std::st
     }
     double left = deadline - MonotonicNow();
     if (left <= 0) {
-      *error = "gripper: no answer to '" + command + "' within " + Num(config_.connect_timeout_s) + " s";
+      *error = "gripper: no answer to '" + command + "' within " + FormatNumber(config_.connect_timeout_s) + " s";
       return false;
     }
     if (!gripper_.ReceiveWait(now_s, std::min(left, 0.05), gripper_buf_, error)) return false;
@@ -261,8 +255,8 @@ PortStatus UrRtdeDriver::Configure() {
   // 500 Hz on an e-Series (Read takes the newest package of each cycle)
   if (config_.frequency_hz <= 0) config_.frequency_hz = controller_.MaxFrequency();
   if (config_.frequency_hz > controller_.MaxFrequency())
-    return Fail(-1, "rtde: " + Num(config_.frequency_hz) + " Hz is above the controller's " +
-                        Num(controller_.MaxFrequency()) + " Hz (robot_cycle_s too short for this controller)");
+    return Fail(-1, "rtde: " + FormatNumber(config_.frequency_hz) + " Hz is above the controller's " +
+                        FormatNumber(controller_.MaxFrequency()) + " Hz (robot_cycle_s too short for this controller)");
   {
     std::string payload;
     ByteWriter w(payload);
@@ -308,7 +302,7 @@ PortStatus UrRtdeDriver::Configure() {
   double deadline = MonotonicNow() + config_.connect_timeout_s;
   while (program_status_ != 1) {
     double left = deadline - MonotonicNow();
-    if (left <= 0) return Fail(-1, "the control program did not report ready within " + Num(config_.connect_timeout_s) + " s" +
+    if (left <= 0) return Fail(-1, "the control program did not report ready within " + FormatNumber(config_.connect_timeout_s) + " s" +
                                        (error_.empty() ? "" : " (" + error_ + ")"));
     std::string buf;
     if (!rtde_.ReceiveWait(-1, std::min(left, 0.05), buf, &err)) return Fail(-1, err);
@@ -444,8 +438,8 @@ PortStatus UrRtdeDriver::Read(double now_s) {
     }
   }
   if (now_s - last_state_s_ > config_.timeout_s)
-    return Fail(now_s, "rtde: no state from the controller for " + Num(now_s - last_state_s_) + " s (link timeout " +
-                           Num(config_.timeout_s) + " s)");
+    return Fail(now_s, "rtde: no state from the controller for " + FormatNumber(now_s - last_state_s_) + " s (link timeout " +
+                           FormatNumber(config_.timeout_s) + " s)");
   if (program_status_ == 2) return Fail(now_s, "the control program stopped the robot: it saw the link silent");
   if (program_status_ == 0 && active_) return Fail(now_s, "the control program is not running" + (error_.empty() ? "" : ": " + error_));
   if (state_.safety_stop) return PortStatus::kSafetyStop;
@@ -466,8 +460,8 @@ PortStatus UrRtdeDriver::Send(double now_s, const RobotCommand& command) {
     if (!q.allFinite()) return Refuse(now_s, PortStatus::kRefusedInvalid, std::string(what) + ": not a finite number");
     if (int j = lim.FirstOutOfRange(q); j >= 0)
       return Refuse(now_s, PortStatus::kRefusedRange,
-                    std::string(what) + ": joint " + info_.joint_names[static_cast<size_t>(j)] + " target " + Num(q[j]) +
-                        " rad outside [" + Num(lim.lower_rad[j]) + ", " + Num(lim.upper_rad[j]) + "]");
+                    std::string(what) + ": joint " + info_.joint_names[static_cast<size_t>(j)] + " target " + FormatNumber(q[j]) +
+                        " rad outside [" + FormatNumber(lim.lower_rad[j]) + ", " + FormatNumber(lim.upper_rad[j]) + "]");
     return PortStatus::kOk;
   };
   if (const auto* j = std::get_if<JointServo>(&command)) {
@@ -477,8 +471,8 @@ PortStatus UrRtdeDriver::Send(double now_s, const RobotCommand& command) {
       double speed = std::abs(j->q_rad[k] - from[k]) / config_.cycle_s;
       if (speed > lim.max_speed_rad_s[k] * (1 + 1e-6))
         return Refuse(now_s, PortStatus::kRefusedInvalid,
-                      "joint_servo: joint " + info_.joint_names[static_cast<size_t>(k)] + " would move at " + Num(speed) +
-                          " rad/s, above its limit " + Num(lim.max_speed_rad_s[k]));
+                      "joint_servo: joint " + info_.joint_names[static_cast<size_t>(k)] + " would move at " + FormatNumber(speed) +
+                          " rad/s, above its limit " + FormatNumber(lim.max_speed_rad_s[k]));
     }
     word_ = UrCommandWord::kServoJ;
     for (int k = 0; k < 6; ++k) values_[static_cast<size_t>(k)] = j->q_rad[k];
@@ -522,8 +516,8 @@ PortStatus UrRtdeDriver::Send(double now_s, const RobotCommand& command) {
   }
   if (const auto* g = std::get_if<GripperMove>(&command)) {
     if (!std::isfinite(g->opening_m) || g->opening_m < -1e-9 || g->opening_m > info_.gripper_open_m + 1e-9)
-      return Refuse(now_s, PortStatus::kRefusedRange, "gripper: opening " + Num(g->opening_m) + " m outside [0, " +
-                                                          Num(info_.gripper_open_m) + "]");
+      return Refuse(now_s, PortStatus::kRefusedRange, "gripper: opening " + FormatNumber(g->opening_m) + " m outside [0, " +
+                                                          FormatNumber(info_.gripper_open_m) + "]");
     if (!gripper_.Connected()) return PortStatus::kUnsupported;
     gripper_target_ = g->opening_m;
     return PortStatus::kOk;
