@@ -16,70 +16,21 @@
 #include "robots/arm.h"
 #include "robots/ur5/ur_emulator.h"
 #include "robots/ur5/ur_services.h"
+#include "served_ur.h"
 
 namespace teletwin::ur {
 namespace {
 
-constexpr double kBoundS = 10;  // every wait in these tests ends within this
-
+// the served controller with its log kept (read after StopAndLog), the dashboard's connections
 struct LoggedEmulator {
-  test::IdealRobot robot{"ur5"};
-  EventLog events;
-  UrController controller{&robot, Ur5ControllerDefaults(0.002), &events};
   std::ostringstream log;
-  std::unique_ptr<UrEmulator> emulator;
-  std::atomic<bool> stop{false};
-  std::thread thread;
-  uint16_t dashboard = 0;
-
-  LoggedEmulator() {
-    UrEmulatorConfig c;
-    for (const auto& [name, port] : UrServices()) c.ports[name] = 0;
-    emulator = std::make_unique<UrEmulator>(&controller, ArmById("ur5"), c, DefaultScriptEngine(), &events, &log);
-    emulator->Listen();
-    dashboard = emulator->Address("dashboard").port;
-    controller.Activate(0);
-    thread = std::thread([this] {
-      RealtimePacer pacer(0.002);
-      for (int64_t k = 0; !stop && k < static_cast<int64_t>(kBoundS * 3 / 0.002); ++k) {
-        pacer.WaitForCycle(k);
-        emulator->Cycle(static_cast<double>(k) * 0.002);
-      }
-    });
-  }
-  // stops the cycles; the log may be read after this
+  ServedUr served{&log};
   std::string StopAndLog() {
-    stop = true;
-    if (thread.joinable()) thread.join();
+    served.Stop();
     return log.str();
   }
-  ~LoggedEmulator() { StopAndLog(); }
-
-  net::TcpStream Connect() {
-    std::string err;
-    auto s = net::TcpStream::Connect({"127.0.0.1", dashboard}, 2, &err);
-    EXPECT_TRUE(s) << err;
-    return std::move(*s);
-  }
+  net::TcpStream Connect() { return served.Connect("dashboard"); }
 };
-
-// reads until a line arrives (returned without its newline), the peer closes ("<closed>") or the
-// bound passes ("<timeout>")
-std::string Line(net::TcpStream& s, std::string& buf) {
-  const double deadline = MonotonicNow() + kBoundS;
-  while (buf.find('\n') == std::string::npos && MonotonicNow() < deadline) {
-    s.WaitReadable(0.05);
-    const net::IoStatus st = s.ReadSome(buf);
-    if (st == net::IoStatus::kClosed || st == net::IoStatus::kError) {
-      if (buf.find('\n') == std::string::npos) return "<closed>";
-    }
-  }
-  const size_t nl = buf.find('\n');
-  if (nl == std::string::npos) return "<timeout>";
-  std::string line = buf.substr(0, nl);
-  buf.erase(0, nl + 1);
-  return line;
-}
 
 // true when the peer closes within the bound (whatever it still sends is read and dropped)
 bool ClosedByPeer(net::TcpStream& s) {

@@ -18,70 +18,12 @@
 #include "robots/ur5/ur_pose.h"
 #include "robots/ur5/ur_rtde_driver.h"
 #include "robots/ur5/ur_services.h"
+#include "served_ur.h"
 
 namespace teletwin::ur {
 namespace {
 
-constexpr double kBoundS = 10;  // every wait in these tests ends within this
-
-using test::IdealRobot;
-
-struct Served {
-  IdealRobot robot{"ur5"};
-  EventLog events;
-  UrController controller{&robot, Ur5ControllerDefaults(0.002), &events};
-  std::unique_ptr<UrEmulator> emulator;
-  std::atomic<bool> stop{false};
-  std::atomic<bool> paused{false};
-  std::thread thread;
-  std::map<std::string, uint16_t> ports;
-
-  Served() {
-    UrEmulatorConfig c;
-    for (const auto& [name, port] : UrServices()) c.ports[name] = 0;
-    emulator = std::make_unique<UrEmulator>(&controller, ArmById("ur5"), c, DefaultScriptEngine(), &events, nullptr);
-    emulator->Listen();
-    for (const auto& [name, port] : UrServices()) ports[name] = emulator->Address(name).port;
-    controller.Activate(0);
-    thread = std::thread([this] {
-      RealtimePacer pacer(0.002);
-      for (int64_t k = 0; !stop && k < static_cast<int64_t>(kBoundS * 3 / 0.002); ++k) {
-        pacer.WaitForCycle(k);
-        if (!paused) emulator->Cycle(k * 0.002);
-      }
-    });
-  }
-  ~Served() {
-    stop = true;
-    thread.join();
-  }
-  UrRtdeDriverConfig DriverConfig() const {
-    UrRtdeDriverConfig d;
-    d.ports = ports;
-    d.cycle_s = 0.008;
-    d.timeout_s = 0.2;
-    return d;
-  }
-};
-
-// one line from a text service
-std::string Line(net::TcpStream& s, std::string& buf) {
-  double deadline = MonotonicNow() + kBoundS;
-  while (buf.find('\n') == std::string::npos && MonotonicNow() < deadline) {
-    s.WaitReadable(0.05);
-    s.ReadSome(buf);
-  }
-  auto nl = buf.find('\n');
-  if (nl == std::string::npos) return "<timeout>";
-  std::string line = buf.substr(0, nl);
-  buf.erase(0, nl + 1);
-  return line;
-}
-
-std::string Ask(net::TcpStream& s, std::string& buf, const std::string& cmd) {
-  s.WriteAll(cmd + "\n", 1);
-  return Line(s, buf);
-}
+using Served = ServedUr;
 
 TEST(UrEmulator, DashboardAnswersAsTheController) {
   Served served;
