@@ -35,6 +35,11 @@ class AcceptingMachine : public teletwin::urscript::Machine {
     *q = x;
     return "";
   }
+  std::string SetTcp(const Vec6& tcp) override {
+    tcp_ = tcp;
+    return "";
+  }
+  Vec6 TcpOffset() const override { return tcp_; }
   int32_t ReadInputInt(int n) const override { return n % 3; }
   double ReadInputDouble(int n) const override { return 0.01 * n; }
   bool ReadInputBool(int n) const override { return n % 2 == 0; }
@@ -59,6 +64,7 @@ class AcceptingMachine : public teletwin::urscript::Machine {
   double out_double_[48] = {};
   bool out_bool_[128] = {};
   size_t text_bytes_ = 0;
+  Vec6 tcp_{};
 };
 
 }  // namespace
