@@ -27,15 +27,17 @@ const char* CommandName(const RobotCommand& c) {
   return std::visit(Name{}, c);
 }
 
-}  // namespace teletwin
-
-namespace teletwin {
-
 bool IsExactIdentity(const Pose& X) { return X.matrix() == Pose::Identity().matrix(); }
 
-Pose FlangeTarget(const LinearMove& move) {
-  if (IsExactIdentity(move.X_FlangeTcp)) return move.X_BaseTcp;
-  return move.X_BaseTcp * move.X_FlangeTcp.inverse();
+Pose FlangeTarget(const Pose& X_BaseTcp, const Pose& X_FlangeTcp) {
+  if (IsExactIdentity(X_FlangeTcp)) return X_BaseTcp;
+  return X_BaseTcp * X_FlangeTcp.inverse();
+}
+
+Pose FlangeTarget(const LinearMove& move) { return FlangeTarget(move.X_BaseTcp, move.X_FlangeTcp); }
+
+Pose TcpPose(const Pose& X_BaseFlange, const Pose& X_FlangeTcp) {
+  return IsExactIdentity(X_FlangeTcp) ? X_BaseFlange : X_BaseFlange * X_FlangeTcp;
 }
 
 }  // namespace teletwin

@@ -65,6 +65,10 @@ struct LinearMove {   // Cartesian line of the active TCP in the base frame (set
 // the flange pose that puts the move's TCP on its target, X_BaseTcp X_FlangeTcp^-1 (exactly
 // X_BaseTcp for the identity TCP)
 Pose FlangeTarget(const LinearMove& move);
+Pose FlangeTarget(const Pose& X_BaseTcp, const Pose& X_FlangeTcp);
+// the TCP's pose for a flange pose, X_BaseFlange X_FlangeTcp (exactly X_BaseFlange for the
+// identity TCP)
+Pose TcpPose(const Pose& X_BaseFlange, const Pose& X_FlangeTcp);
 // true when X is the identity bit for bit (the flange as TCP: no product is formed, so a move
 // without a tool is computed exactly as before the TCP existed)
 bool IsExactIdentity(const Pose& X);

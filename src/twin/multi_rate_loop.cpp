@@ -95,6 +95,11 @@ void MultiRateLoop::EndAll() {
   current_ = nullptr;
 }
 
+std::string MultiRateLoop::ExceptionSource() const {
+  if (current_) return current_->Name();
+  return port_call_ && port_ ? port_->Name() : "loop";
+}
+
 void MultiRateLoop::EndAfterError() {
   // at most one End (or the port's Deactivate) fails per pass: bounded by the entries
   for (size_t pass = 0; pass <= entries_.size() + 1; ++pass) {
@@ -102,8 +107,7 @@ void MultiRateLoop::EndAfterError() {
       EndAll();
       return;
     } catch (const std::exception& e) {
-      const std::string who = current_ ? current_->Name() : port_ ? port_->Name() : "loop";
-      if (events_) events_->Add(d_->time, "plugin_error", who, std::string("End: ") + e.what());
+      if (events_) events_->Add(d_->time, "plugin_error", ExceptionSource(), std::string("End: ") + e.what());
     }
   }
 }
@@ -209,7 +213,7 @@ LoopOutcome MultiRateLoop::Run(double duration_s) {
     EndAfterError();
   } catch (const std::exception& e) {
     // a plugin's (or the port's) own exception: recorded like a MuJoCo error, naming its source
-    const std::string who = current_ ? current_->Name() : port_call_ && port_ ? port_->Name() : "loop";
+    const std::string who = ExceptionSource();
     ended_ = true;
     outcome_ = {"error:" + who, e.what(), d_->time, tick_};
     if (events_) events_->Add(d_->time, "plugin_error", who, e.what());

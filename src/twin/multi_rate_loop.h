@@ -80,6 +80,7 @@ class MultiRateLoop {
   bool CheckWarnings();
   void EndAll();
   void EndAfterError();  // the End()s not yet run, each guarded
+  std::string ExceptionSource() const;  // the plugin or port running now (current_, port_call_), else "loop"
 
   const mjModel* m_;
   mjData* d_;

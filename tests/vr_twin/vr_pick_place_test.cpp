@@ -240,7 +240,9 @@ TEST(VrPickPlaceExperiment, CommonRandomNumbersAndPairedTablesAreDeterministic) 
     if (!e.contains("metric")) {
       saw_time = true;
       EXPECT_EQ(e.at("n"), n_time);
-      if (n_time > 0) EXPECT_NEAR(e.at("mean_diff_s").get<double>(), diff_time / n_time, 1e-12);
+      if (n_time > 0) {
+        EXPECT_NEAR(e.at("mean_diff_s").get<double>(), diff_time / n_time, 1e-12);
+      }
       EXPECT_EQ(e.at("ci95_s").size(), 2u);
     } else if (e.at("metric") == "teleop.tracking_rms_m") {
       saw_rms = true;

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "robots/robot_port.h"
+
 namespace teletwin::vr {
 namespace {
 
@@ -47,8 +49,7 @@ Pose Movel::FlangeOf(const Pose& X_Base_tcp) const {
 }
 
 Pose Movel::TcpPose(const Joint6& q_rad) const {
-  const Pose X_Base_flange = UrForwardKinematics(q_rad, dh_);
-  return tcp_is_flange_ ? X_Base_flange : X_Base_flange * X_Flange_tcp_;
+  return teletwin::TcpPose(UrForwardKinematics(q_rad, dh_), X_Flange_tcp_);
 }
 
 Pose Movel::PoseAt(double s) const {
@@ -70,10 +71,10 @@ MovelStatus Movel::Start(const Joint6& q_start_rad, const Pose& X_Base_target,
   sample_ = MovelSample{};
   sample_.q_rad = q_start_rad;
   X_Flange_tcp_ = X_Flange_tcp;
-  tcp_is_flange_ = X_Flange_tcp.matrix() == Pose::Identity().matrix();
+  tcp_is_flange_ = IsExactIdentity(X_Flange_tcp);
   X_Tcp_flange_ = tcp_is_flange_ ? Pose::Identity() : X_Flange_tcp.inverse();
   sample_.X_Base_flange = UrForwardKinematics(q_start_rad, dh_);
-  X_start_ = tcp_is_flange_ ? sample_.X_Base_flange : sample_.X_Base_flange * X_Flange_tcp_;
+  X_start_ = teletwin::TcpPose(sample_.X_Base_flange, X_Flange_tcp_);
   sample_.X_Base_tcp = X_start_;
   p_start_m_ = X_start_.translation();
   p_goal_m_ = X_Base_target.translation();

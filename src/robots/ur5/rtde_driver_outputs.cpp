@@ -10,6 +10,21 @@
 namespace teletwin::ur {
 namespace {
 
+// the driver's outputs, in its output recipe's order
+constexpr std::array<const char*, 9> kOutputNames{"timestamp",   "actual_q",      "actual_qd",
+                                                  "robot_mode",  "safety_mode",   "runtime_state",
+                                                  "output_int_register_24", "output_int_register_25", "target_q"};
+
+// the types UR documents for them, looked up once (every data package is checked against these)
+const std::array<RtdeType, kOutputNames.size()>& OutputTypes() {
+  static const std::array<RtdeType, kOutputNames.size()> types = [] {
+    std::array<RtdeType, kOutputNames.size()> t{};
+    for (size_t k = 0; k < t.size(); ++k) t[k] = FindOutput(kOutputNames[k])->type;
+    return t;
+  }();
+  return types;
+}
+
 // a whole number within int32's range, checked before the cast (a cast of 1e300 or NaN is undefined)
 bool ToInt32(double x, int* out) {
   if (!(x >= std::numeric_limits<int32_t>::min() && x <= std::numeric_limits<int32_t>::max()) || x != std::floor(x))
@@ -21,9 +36,7 @@ bool ToInt32(double x, int* out) {
 }  // namespace
 
 const std::vector<std::string>& DriverOutputNames() {
-  static const std::vector<std::string> names{"timestamp",   "actual_q",      "actual_qd",
-                                              "robot_mode",  "safety_mode",   "runtime_state",
-                                              "output_int_register_24", "output_int_register_25", "target_q"};
+  static const std::vector<std::string> names(kOutputNames.begin(), kOutputNames.end());
   return names;
 }
 
@@ -71,7 +84,8 @@ std::optional<std::vector<RtdeType>> CheckRecipeAnswer(const std::vector<std::st
 
 DecodeOutcome DecodeDriverOutputs(std::string_view payload, int protocol, uint8_t recipe, const std::vector<RtdeType>& types,
                                   DriverOutputs* out, std::string* why) {
-  const std::vector<std::string>& names = DriverOutputNames();
+  const auto& names = kOutputNames;
+  const auto& expected = OutputTypes();
   const size_t size = payload.size();  // with the recipe id
   if (protocol >= 2) {
     if (payload.empty() || static_cast<uint8_t>(payload[0]) != recipe) return DecodeOutcome::kOtherRecipe;
@@ -83,11 +97,12 @@ DecodeOutcome DecodeDriverOutputs(std::string_view payload, int protocol, uint8_
     return DecodeOutcome::kInvalid;
   }
   for (size_t k = 0; k < names.size(); ++k)
-    if (types[k] != FindOutput(names[k])->type) {
-      *why = names[k] + " of type " + TypeName(types[k]) + ", expected " + TypeName(FindOutput(names[k])->type);
+    if (types[k] != expected[k]) {
+      *why = std::string(names[k]) + " of type " + TypeName(types[k]) + ", expected " + TypeName(expected[k]);
       return DecodeOutcome::kInvalid;
     }
-  std::vector<RtdeValue> v(types.size());
+  // a fixed array: the driver decodes one package per cycle and allocates nothing for it
+  std::array<RtdeValue, kOutputNames.size()> v{};
   for (size_t k = 0; k < v.size(); ++k)
     if (!Unpack(types[k], payload, &v[k])) {
       *why = "a package of " + std::to_string(size) + " bytes ends in " + names[k];
@@ -105,7 +120,7 @@ DecodeOutcome DecodeDriverOutputs(std::string_view payload, int protocol, uint8_
   for (size_t k : {size_t{1}, size_t{2}, size_t{8}})
     for (size_t j = 0; j < 6; ++j)
       if (!std::isfinite(v[k].v[j])) {
-        *why = names[k] + "[" + std::to_string(j) + "] is " + FormatNumber(v[k].v[j]);
+        *why = std::string(names[k]) + "[" + std::to_string(j) + "] is " + FormatNumber(v[k].v[j]);
         return DecodeOutcome::kInvalid;
       }
   DriverOutputs o;
@@ -117,7 +132,7 @@ DecodeOutcome DecodeDriverOutputs(std::string_view payload, int protocol, uint8_
   const size_t at[] = {3, 4, 6, 7};
   for (size_t i = 0; i < 4; ++i)
     if (!ToInt32(v[at[i]].v[0], ints[i])) {
-      *why = names[at[i]] + " is " + FormatNumber(v[at[i]].v[0]) + ", not a 32-bit integer";
+      *why = std::string(names[at[i]]) + " is " + FormatNumber(v[at[i]].v[0]) + ", not a 32-bit integer";
       return DecodeOutcome::kInvalid;
     }
   *out = o;

@@ -397,10 +397,7 @@ std::string UrEmulator::MoveJ(const urscript::Vec6& target, bool is_pose, double
   Vec6 q;
   if (is_pose) {
     // the pose is the active TCP's: the flange that puts it there
-    LinearMove at;
-    at.X_BaseTcp = PoseFromUrVector(target);
-    at.X_FlangeTcp = X_FlangeTcp_;
-    auto sol = arm_.kinematics->Nearest(FlangeTarget(at), VecX(q_set_));
+    auto sol = arm_.kinematics->Nearest(FlangeTarget(PoseFromUrVector(target), X_FlangeTcp_), VecX(q_set_));
     if (!sol) return "movej: the pose has no inverse kinematics solution inside the joint ranges";
     q = sol->head<6>();
   } else {
@@ -546,8 +543,7 @@ urscript::Vec6 UrEmulator::TargetQd() const { return snap_.target_qd; }
 urscript::Vec6 UrEmulator::TargetTcpPose() const { return snap_.target_tcp_pose; }
 
 Pose UrEmulator::TcpPoseOf(const VecX& q) const {
-  const Pose X = arm_.kinematics->Fk(q);
-  return IsExactIdentity(X_FlangeTcp_) ? X : X * X_FlangeTcp_;
+  return TcpPose(arm_.kinematics->Fk(q), X_FlangeTcp_);
 }
 
 std::string UrEmulator::SetTcp(const urscript::Vec6& tcp) {
@@ -625,14 +621,11 @@ void UrEmulator::StepMotion() {
       if (lead > motion_a_ * dt) dv *= motion_a_ * dt / lead;
       tool_twist_ += dv;
       // the twist moves the active TCP (its origin and about it)
-      LinearMove at;
-      at.X_FlangeTcp = X_FlangeTcp_;
-      Pose& X = at.X_BaseTcp;
-      X = TcpPoseOf(VecX(q_set_));
+      Pose X = TcpPoseOf(VecX(q_set_));
       X.translation() += tool_twist_.head<3>() * dt;
       Vec3 w = tool_twist_.tail<3>() * dt;
       if (w.norm() > 0) X.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * X.linear();
-      auto sol = arm_.kinematics->Nearest(FlangeTarget(at), VecX(q_set_));
+      auto sol = arm_.kinematics->Nearest(FlangeTarget(X, X_FlangeTcp_), VecX(q_set_));
       if (!sol) {
         ProtectiveStop("speedl: the tool left the reachable workspace", 153, 1);
         if (script_) script_->Stop();
