@@ -3,40 +3,17 @@
 // ranges), the <teletwin> extension (ReadUrdfExtension) and, for a file both accept, urdfdom's
 // parser. Each either accepts or throws ImportError naming the file; nothing else may escape.
 // The readers take a path, so the input goes to a file of this process first (in $TMPDIR, else
-// /tmp), removed when the process exits.
-#include <unistd.h>
-
+// /tmp), removed when the process exits (fuzz/fuzz_input_file.h).
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <string>
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "fuzz/fuzz_input_file.h"
 #include "importer/teletwin_extension.h"
 #include "importer/urdf_check.h"
 #include "importer/urdf_importer.h"
-
-namespace {
-
-// the one input file of this process; its destructor runs at exit (libFuzzer ends with exit())
-struct InputFile {
-  std::string path;
-  InputFile() {
-    const char* dir = std::getenv("TMPDIR");
-    path = std::string(dir && *dir ? dir : "/tmp") + "/fuzz_urdf." + std::to_string(::getpid()) + ".urdf";
-  }
-  ~InputFile() { std::remove(path.c_str()); }
-};
-
-const std::string& InputPath() {
-  static const InputFile file;
-  return file.path;
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);  // urdfdom's chatter
@@ -45,9 +22,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace teletwin::importer;
-  const std::string& path = InputPath();
+  static const teletwin::fuzz::FuzzInputFile file("fuzz_urdf", ".urdf");
   const std::string text(reinterpret_cast<const char*>(data), size);
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+  const std::string& path = file.Write(text);
   bool sound = false;
   try {
     CheckUrdfFile(path);
